@@ -1,0 +1,20 @@
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_executable(speechface
+  src/main.cpp
+  src/cmd_evaluate.cpp
+  src/cmd_features.cpp
+  src/cmd_predict.cpp
+  src/cmd_train.cpp
+  src/evaluation_report.cpp
+  src/model_options.cpp
+  src/trajectory_plot.cpp)
+target_include_directories(speechface PRIVATE src)
+target_include_directories(speechface SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(speechface PRIVATE
+  speechface::audio nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+target_compile_definitions(speechface PRIVATE
+  SPEECHFACE_ASSETS_DIR="${SPEECHFACE_ASSETS_DIR}")
+speechface_warnings(speechface)

@@ -1,0 +1,113 @@
+// speechface evaluate CORPUS [model options] [--json OUT] [--plot OUT.png] [--compare]
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "audio/corpus.h"
+#include "audio/evaluation.h"
+#include "commands.h"
+#include "evaluation_report.h"
+#include "model_options.h"
+#include "trajectory_plot.h"
+
+namespace speechface::app {
+namespace {
+
+struct EvaluateArgs {
+  std::string corpus;
+  ModelOptions model;
+  std::string folds = "repetition";
+  std::string json;
+  std::string plot;
+  bool compare = false;
+};
+
+std::string label_of(const audio::ModelSettings& s) {
+  std::string l = s.features.kind == audio::FeatureKind::kPcbf ? "PCBF" : "LPC";
+  l += " n=" + std::to_string(s.context.context);
+  if (s.context.causal) l += " causal";
+  return l;
+}
+
+void run_evaluate(const EvaluateArgs& a) {
+  const audio::ModelSettings main_settings = a.model.settings();
+  const audio::Corpus corpus = audio::open_corpus(a.corpus);
+
+  std::vector<audio::ModelSettings> runs{main_settings};
+  if (a.compare) {
+    // Table 2 (PCBF against LPC) and the delay line against none (§3.3).
+    runs.clear();
+    for (auto kind : {audio::FeatureKind::kPcbf, audio::FeatureKind::kLpc}) {
+      for (int context :
+           {main_settings.context.context == 0 ? 5 : main_settings.context.context, 0}) {
+        audio::ModelSettings s = main_settings;
+        s.features.kind = kind;
+        s.context.context = context;
+        s.context.step = context == 0 ? 1 : main_settings.context.step;
+        runs.push_back(s);
+      }
+    }
+  }
+  std::map<audio::FeatureKind, std::vector<audio::TakeData>> data;  // features once per kind
+  std::vector<LabelledEvaluation> results;
+  for (const auto& s : runs) {
+    auto it = data.find(s.features.kind);
+    if (it == data.end()) {
+      it = data.emplace(s.features.kind, audio::load_corpus(corpus, s.features)).first;
+    }
+    results.push_back({label_of(s), audio::cross_validate_by_repetition(it->second, s)});
+  }
+  print_table(stdout, results);
+
+  if (!a.json.empty()) {
+    nlohmann::json j = evaluation_json(results.front().evaluation);
+    if (a.compare) {
+      j["compare"] = nlohmann::json::array();
+      for (const auto& r : results) {
+        nlohmann::json run = evaluation_json(r.evaluation);
+        run["label"] = r.label;
+        j["compare"].push_back(run);
+      }
+    }
+    std::ofstream out(a.json);
+    out << j.dump(2) << '\n';
+    if (!out) throw std::runtime_error(a.json + ": cannot write the JSON report");
+    std::printf("wrote %s\n", a.json.c_str());
+  }
+  if (!a.plot.empty()) {
+    // Figure 3: the takes of the first held-out repetition.
+    const audio::Evaluation& ev = results.front().evaluation;
+    std::vector<audio::TakePrediction> first_fold;
+    for (const auto& t : ev.takes) {
+      if (t.repetition == ev.takes.front().repetition) first_fold.push_back(t);
+    }
+    plot_predictions(first_fold, ev.param_names, a.plot);
+    std::printf("wrote %s (%zu takes of repetition %d)\n", a.plot.c_str(), first_fold.size(),
+                ev.takes.front().repetition);
+  }
+}
+
+}  // namespace
+
+void register_evaluate(CLI::App& app) {
+  auto args = std::make_shared<EvaluateArgs>();
+  CLI::App* c = app.add_subcommand(
+      "evaluate",
+      "Held-out evaluation as in §4: normalised MSE and correlation per parameter (Table 2).\n"
+      "Example: speechface evaluate corpus/ --compare --json eval.json --plot fig3.png");
+  c->add_option("corpus", args->corpus, "Corpus directory")->required();
+  args->model.add_to(*c);
+  c->add_option("--folds", args->folds, "Hold out one repetition at a time and train on the rest")
+      ->check(CLI::IsMember({"repetition"}))
+      ->capture_default_str();
+  c->add_option("--json", args->json, "Write the scores as JSON");
+  c->add_option("--plot", args->plot, "Draw predicted against true trajectories (PNG, Figure 3)");
+  c->add_flag("--compare", args->compare,
+              "Side by side: PCBF and LPC, each with the delay line and without (context 0)");
+  c->callback([args] { run_evaluate(*args); });
+}
+
+}  // namespace speechface::app

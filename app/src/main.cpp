@@ -1,0 +1,33 @@
+// speechface: speech-driven facial animation, from capture to live lip-sync
+// (Kakumanu et al., "Speech Driven Facial Animation", PUI 2001).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "speechface: speech-driven facial animation (Kakumanu et al., PUI 2001).\n"
+      "Run `speechface CMD --help` for the options of a command.",
+      "speechface"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "speechface 0.1.0");
+  // start
+  speechface::app::register_features(app);
+  speechface::app::register_train(app);
+  speechface::app::register_evaluate(app);
+  speechface::app::register_predict(app);
+  // demo
+  // mocha
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "speechface: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

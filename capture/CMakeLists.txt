@@ -1,0 +1,5 @@
+add_module(capture
+  SOURCES
+    src/csv.cpp
+  PUBLIC
+    Threads::Threads)
