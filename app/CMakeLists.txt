@@ -4,7 +4,12 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_executable(speechface
   src/main.cpp
+  src/assets.cpp
+  src/cmd_demo_corpus.cpp
   src/cmd_evaluate.cpp
+  src/cmd_import_mocha.cpp
+  src/cmd_start.cpp
+  src/corpus_evaluation.cpp
   src/cmd_features.cpp
   src/cmd_predict.cpp
   src/cmd_train.cpp

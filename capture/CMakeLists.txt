@@ -1,5 +1,6 @@
 add_module(capture
   SOURCES
     src/csv.cpp
+    src/sentence_script.cpp
   PUBLIC
     Threads::Threads)

@@ -3,12 +3,12 @@
 
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <memory>
 
 #include "audio/corpus.h"
 #include "audio/evaluation.h"
 #include "commands.h"
+#include "corpus_evaluation.h"
 #include "evaluation_report.h"
 #include "model_options.h"
 #include "trajectory_plot.h"
@@ -25,41 +25,10 @@ struct EvaluateArgs {
   bool compare = false;
 };
 
-std::string label_of(const audio::ModelSettings& s) {
-  std::string l = s.features.kind == audio::FeatureKind::kPcbf ? "PCBF" : "LPC";
-  l += " n=" + std::to_string(s.context.context);
-  if (s.context.causal) l += " causal";
-  return l;
-}
-
 void run_evaluate(const EvaluateArgs& a) {
-  const audio::ModelSettings main_settings = a.model.settings();
+  const audio::ModelSettings settings = a.model.settings();
   const audio::Corpus corpus = audio::open_corpus(a.corpus);
-
-  std::vector<audio::ModelSettings> runs{main_settings};
-  if (a.compare) {
-    // Table 2 (PCBF against LPC) and the delay line against none (§3.3).
-    runs.clear();
-    for (auto kind : {audio::FeatureKind::kPcbf, audio::FeatureKind::kLpc}) {
-      for (int context :
-           {main_settings.context.context == 0 ? 5 : main_settings.context.context, 0}) {
-        audio::ModelSettings s = main_settings;
-        s.features.kind = kind;
-        s.context.context = context;
-        s.context.step = context == 0 ? 1 : main_settings.context.step;
-        runs.push_back(s);
-      }
-    }
-  }
-  std::map<audio::FeatureKind, std::vector<audio::TakeData>> data;  // features once per kind
-  std::vector<LabelledEvaluation> results;
-  for (const auto& s : runs) {
-    auto it = data.find(s.features.kind);
-    if (it == data.end()) {
-      it = data.emplace(s.features.kind, audio::load_corpus(corpus, s.features)).first;
-    }
-    results.push_back({label_of(s), audio::cross_validate_by_repetition(it->second, s)});
-  }
+  const std::vector<LabelledEvaluation> results = evaluate_corpus(corpus, settings, a.compare);
   print_table(stdout, results);
 
   if (!a.json.empty()) {

@@ -14,13 +14,13 @@ int main(int argc, char** argv) {
       "speechface"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "speechface 0.1.0");
-  // start
+  speechface::app::register_start(app);
   speechface::app::register_features(app);
   speechface::app::register_train(app);
   speechface::app::register_evaluate(app);
   speechface::app::register_predict(app);
-  // demo
-  // mocha
+  speechface::app::register_demo_corpus(app);
+  speechface::app::register_import_mocha(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

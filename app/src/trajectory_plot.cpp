@@ -36,7 +36,8 @@ void draw_panel(cv::Mat& img, cv::Rect area, const audio::TakePrediction& take, 
   }
   for (size_t k = 1; k < n; ++k) {
     cv::line(img, point(k - 1, take.predicted.at(k - 1, param)),
-             point(k, take.predicted.at(k, param)), cv::Scalar(30, 90, 230), 1, cv::LINE_AA);
+             point(k, take.predicted.at(k, param)), cv::Scalar(220, 80, 20), 1,
+             cv::LINE_AA);  // BGR blue
   }
   char range[64];
   std::snprintf(range, sizeof range, "%.1f..%.1f", lo, hi);

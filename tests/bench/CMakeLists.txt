@@ -1,1 +1,17 @@
+find_package(benchmark REQUIRED)
 
+add_library(speechface_bench_main STATIC bench_main.cpp)
+target_link_libraries(speechface_bench_main PUBLIC benchmark::benchmark)
+target_include_directories(speechface_bench_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+speechface_warnings(speechface_bench_main)
+
+# speechface_bench(<name> <sources...> LIBS <libs...>): not part of ctest; run
+# with ./run.sh bench (speed is measured there, never asserted in a unit test).
+function(speechface_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} speechface_bench_main)
+  speechface_warnings(${name})
+endfunction()
+
+speechface_bench(bench_audio SOURCES bench_audio.cpp LIBS speechface::audio)
