@@ -1,0 +1,30 @@
+// Projection and triangulation with a stereo calibration. Reentrant.
+#pragma once
+
+#include <vector>
+
+#include "vision/geometry.h"
+#include "vision/stereo_calibration.h"
+
+namespace speechface::vision {
+
+// Pixel of a point given in the camera's frame, lens distortion included.
+Vec2 project(const CameraIntrinsics& camera, const Vec3& point_in_cam);
+// Many points in one call (a single OpenCV call is ~100 µs whatever its size).
+std::vector<Vec2> project(const CameraIntrinsics& camera, const std::vector<Vec3>& points_in_cam);
+
+struct Triangulation {
+  Vec3 point_in_left_cam;
+  double residual_px = 0;  // RMS over the two views of the reprojection distance
+};
+
+// The 3D point seen at `left_px` and `right_px` (DLT on undistorted points,
+// then Gauss-Newton on the reprojection error).
+Triangulation triangulate(const StereoCalibration& calib, const Vec2& left_px,
+                          const Vec2& right_px);
+// The same for many points at once (one OpenCV call per step for all of them).
+std::vector<Triangulation> triangulate(const StereoCalibration& calib,
+                                       const std::vector<Vec2>& left_px,
+                                       const std::vector<Vec2>& right_px);
+
+}  // namespace speechface::vision

@@ -1,0 +1,13 @@
+// capture::Image to a grey cv::Mat (private to vision).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "capture/frame.h"
+
+namespace speechface::vision::detail {
+
+// A grey view (Mono8: no copy) or conversion (Rgb8) of an image.
+cv::Mat grey_of(const capture::Image& image, cv::Mat& storage);
+
+}  // namespace speechface::vision::detail

@@ -1,0 +1,259 @@
+#include "vision/virtual_rig.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "vision/face_kinematics.h"
+#include "vision/stereo_geometry.h"
+
+namespace speechface::vision {
+
+void VirtualRigOptions::check() const {
+  if (width < 64 || height < 64 || focal_px <= 0 || distance_mm <= 100 || baseline_mm <= 0) {
+    throw std::invalid_argument("virtual rig: implausible image size or geometry");
+  }
+}
+
+VirtualRig::VirtualRig(const MarkerSet& markers, const VirtualRigOptions& options)
+    : markers_(markers), options_(options) {
+  options_.check();
+  // Rig frame: x right, y down, z forward (OpenCV camera convention), origin
+  // between the cameras. Each camera is toed in to look at the face.
+  const double half = options_.baseline_mm / 2;
+  const double toe = std::atan2(half, options_.distance_mm);
+  for (int c = 0; c < 2; ++c) {
+    const double side = c == 0 ? -1.0 : 1.0;  // left camera at −x
+    Rigid3 rig_from_cam;
+    rig_from_cam.R = Mat3::rotation({0, -side * toe, 0});  // yaw towards the centre
+    rig_from_cam.t = {side * half, 0, 0};
+    cam_from_rig_[c] = rig_from_cam.inverse();
+  }
+  // The head faces the cameras: head x (speaker's left) = image right, head y
+  // up = rig −y, head z (out of the face) = rig −z. Nose bridge a little above
+  // the optical centre, so the whole face is in view.
+  rig_from_head_.R.m[1][1] = -1;
+  rig_from_head_.R.m[2][2] = -1;
+  rig_from_head_.t = {0, -30, options_.distance_mm};
+
+  for (int c = 0; c < 2; ++c) {
+    CameraIntrinsics& k = c == 0 ? calibration_.left : calibration_.right;
+    k.width = options_.width;
+    k.height = options_.height;
+    k.fx = k.fy = options_.focal_px;
+    k.cx = (options_.width - 1) / 2.0;
+    k.cy = (options_.height - 1) / 2.0;
+    k.distortion = {options_.k1, options_.k2, 0, 0, 0, 0, 0, 0};
+  }
+  calibration_.right_from_left = cam_from_rig_[1] * cam_from_rig_[0].inverse();
+  calibration_.pairs_used = 0;
+}
+
+Rigid3 VirtualRig::cam_from_head(int camera, const RigState& state) const {
+  return cam_from_rig_[camera] * rig_from_head_ * state.head_motion;
+}
+
+std::vector<Vec3> VirtualRig::markers_in_left_cam(const RigState& state) const {
+  const Rigid3 T = cam_from_head(0, state);
+  std::vector<Vec3> out;
+  for (const Vec3& p : markers_for_lips(markers_, state.lips_mm)) out.push_back(T * p);
+  return out;
+}
+
+std::vector<Vec2> VirtualRig::marker_pixels(int camera, const RigState& state) const {
+  const Rigid3 T = cam_from_head(camera, state);
+  std::vector<Vec3> in_cam;
+  for (const Vec3& p : markers_for_lips(markers_, state.lips_mm)) in_cam.push_back(T * p);
+  return project(camera == 0 ? calibration_.left : calibration_.right, in_cam);
+}
+
+Vec2 VirtualRig::pixel_of(int camera, const RigState& state, const Vec3& in_head) const {
+  return project(camera == 0 ? calibration_.left : calibration_.right,
+                 cam_from_head(camera, state) * in_head);
+}
+
+std::vector<bool> VirtualRig::occluded(int camera, const RigState& state) const {
+  const Rigid3 T = cam_from_head(camera, state);
+  const std::vector<Vec3> pts = markers_for_lips(markers_, state.lips_mm);
+  std::vector<bool> out(pts.size(), false);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Vec3 m = T * pts[i];
+    for (const Occluder& o : state.occluders) {
+      // The sight line from the camera (origin) to the marker passes through
+      // the sphere before reaching the marker.
+      const Vec3 c = T * o.centre_in_head_mm;
+      const Vec3 dir = m * (1.0 / m.norm());
+      const double along = c.dot(dir);
+      const Vec3 closest = dir * along;
+      if (along > 0 && along < m.norm() &&
+          (c - closest).norm() < o.radius_mm + options_.marker_radius_mm) {
+        out[i] = true;
+      }
+    }
+  }
+  return out;
+}
+
+namespace {
+
+cv::Point2d px(const Vec2& v) {
+  return {v.x, v.y};
+}
+
+// Anti-aliased disc of radius r (px) at sub-pixel centre c, blended with colour.
+void draw_disc(cv::Mat& img, const Vec2& c, double r, const cv::Vec3f& colour) {
+  const int x0 = std::max(0, static_cast<int>(std::floor(c.x - r - 1)));
+  const int x1 = std::min(img.cols - 1, static_cast<int>(std::ceil(c.x + r + 1)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(c.y - r - 1)));
+  const int y1 = std::min(img.rows - 1, static_cast<int>(std::ceil(c.y + r + 1)));
+  for (int y = y0; y <= y1; ++y) {
+    cv::Vec3f* row = img.ptr<cv::Vec3f>(y);
+    for (int x = x0; x <= x1; ++x) {
+      // Coverage of the pixel by 4×4 sub-samples.
+      int inside = 0;
+      for (int sy = 0; sy < 4; ++sy)
+        for (int sx = 0; sx < 4; ++sx) {
+          const double dx = x - 0.375 + 0.25 * sx - c.x, dy = y - 0.375 + 0.25 * sy - c.y;
+          inside += dx * dx + dy * dy <= r * r;
+        }
+      const float a = static_cast<float>(inside) / 16.0f;
+      row[x] = row[x] * (1.0f - a) + colour * a;
+    }
+  }
+}
+
+}  // namespace
+
+capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t frame_index) const {
+  if (camera != 0 && camera != 1) throw std::invalid_argument("virtual rig: camera must be 0 or 1");
+  const Rigid3 T = cam_from_head(camera, state);
+  const CameraIntrinsics& k = camera == 0 ? calibration_.left : calibration_.right;
+  const int W = options_.width, H = options_.height;
+
+  // Every point to draw, in the head frame, projected in one call.
+  const std::vector<Vec3> m = markers_for_lips(markers_, state.lips_mm);
+  const auto at = [&](const char* fdp) { return m[static_cast<size_t>(markers_.index_of(fdp))]; };
+  std::vector<Vec3> pts;
+  const Vec3 head_centre{0, -28, -70};
+  const size_t outline0 = pts.size();
+  for (int i = 0; i < 72; ++i) {
+    const double a = 2 * std::numbers::pi * i / 72;
+    pts.push_back(
+        {head_centre.x + 78 * std::cos(a), head_centre.y + 108 * std::sin(a), head_centre.z});
+  }
+  const size_t centre_i = pts.size();
+  pts.push_back(head_centre);
+  const size_t eyes0 = pts.size();
+  for (double side : {1.0, -1.0}) {
+    pts.push_back({side * 32, 2, -12});  // eye
+    pts.push_back({side * 32, 16, -8});  // brow
+  }
+  const size_t lips0 = pts.size();
+  for (const Vec3& p : {at("8.3"), at("8.5") + Vec3{0, 3, 0}, at("8.1") + Vec3{0, 3, 0},
+                        at("8.6") + Vec3{0, 3, 0}, at("8.4"), at("8.8") - Vec3{0, 3, 0},
+                        at("8.2") - Vec3{0, 3, 0}, at("8.7") - Vec3{0, 3, 0}}) {
+    pts.push_back(p);
+  }
+  const double separation = at("8.1").y - at("8.2").y;  // mm, 12 when neutral
+  const size_t hole0 = pts.size();
+  if (separation > 12.5) {
+    const double open = separation - 12.0;
+    const Vec3 mid = (at("8.1") + at("8.2")) * 0.5;
+    // The opening stops 6 mm short of each corner: the commissures stay closed.
+    const double half_width = std::max(2.0, 0.5 * (at("8.3").x - at("8.4").x) - 6.0);
+    for (int i = 0; i < 24; ++i) {
+      const double a = 2 * std::numbers::pi * i / 24;
+      pts.push_back(mid + Vec3{half_width * std::cos(a), open * 0.5 * std::sin(a), 0});
+    }
+  }
+  const size_t hole1 = pts.size();
+  const size_t markers0 = pts.size();
+  for (const Vec3& p : m) pts.push_back(p);
+  const size_t occl0 = pts.size();
+  for (const Occluder& o : state.occluders) pts.push_back(o.centre_in_head_mm);
+  std::vector<Vec3> in_cam;
+  in_cam.reserve(pts.size());
+  for (const Vec3& p : pts) in_cam.push_back(T * p);
+  const std::vector<Vec2> ip = project(k, in_cam);
+  const auto P = [&](size_t i) { return px(ip[i]); };
+
+  // Reused per thread: a frame is a few MB of floats.
+  thread_local cv::Mat img, mask, noise, bgr8;
+  img.create(H, W, CV_32FC3);
+  img.setTo(cv::Scalar(52, 58, 64));  // background, BGR
+  // Head outline, filled with skin shaded darker towards its rim.
+  std::vector<cv::Point> outline;
+  for (size_t i = outline0; i < outline0 + 72; ++i) outline.push_back(P(i));
+  const cv::Vec3f skin(120, 150, 205);
+  mask.create(H, W, CV_8UC1);
+  mask.setTo(0);
+  cv::fillConvexPoly(mask, outline, cv::Scalar(255), cv::LINE_AA);
+  const Vec2 c = ip[centre_i];
+  const cv::RotatedRect ell = cv::fitEllipse(outline);
+  const cv::Rect box = cv::boundingRect(outline) & cv::Rect(0, 0, W, H);
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    const uint8_t* mk = mask.ptr<uint8_t>(y);
+    cv::Vec3f* row = img.ptr<cv::Vec3f>(y);
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      if (!mk[x]) continue;
+      const double dx = (x - c.x) / (ell.size.width / 2), dy = (y - c.y) / (ell.size.height / 2);
+      const float shade = static_cast<float>(1.0 - 0.35 * std::min(1.0, dx * dx + dy * dy));
+      const float a = mk[x] / 255.0f;
+      row[x] = row[x] * (1 - a) + skin * (shade * a);
+    }
+  }
+  // Eyes and brows (not tracked; they make the face a face).
+  for (size_t e = eyes0; e < eyes0 + 4; e += 2) {
+    cv::ellipse(img, P(e), cv::Size(14, 6), 0, 0, 360, cv::Scalar(235, 235, 240), cv::FILLED,
+                cv::LINE_AA);
+    cv::circle(img, P(e), 5, cv::Scalar(60, 50, 40), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(img, P(e + 1), cv::Size(20, 3), 0, 0, 360, cv::Scalar(50, 60, 80), cv::FILLED,
+                cv::LINE_AA);
+  }
+  // Lips and the mouth opening between them.
+  std::vector<cv::Point> lips;
+  for (size_t i = lips0; i < lips0 + 8; ++i) lips.push_back(P(i));
+  cv::fillPoly(img, std::vector<std::vector<cv::Point>>{lips}, cv::Scalar(100, 95, 170),
+               cv::LINE_AA);
+  if (hole1 > hole0) {
+    std::vector<cv::Point> hole;
+    for (size_t i = hole0; i < hole1; ++i) hole.push_back(P(i));
+    cv::fillConvexPoly(img, hole, cv::Scalar(35, 30, 45), cv::LINE_AA);
+  }
+  // Markers: dark blue-green discs of radius f·r/Z at their projected centres.
+  const std::vector<bool> hidden = occluded(camera, state);
+  for (size_t i = 0; i < m.size(); ++i) {
+    const double z = in_cam[markers0 + i].z;
+    if (z <= 0 || hidden[i]) continue;
+    draw_disc(img, ip[markers0 + i], options_.focal_px * options_.marker_radius_mm / z,
+              cv::Vec3f(120, 70, 20));
+  }
+  // Occluders: a finger-coloured disc over whatever lies behind it.
+  for (size_t i = 0; i < state.occluders.size(); ++i) {
+    const double z = in_cam[occl0 + i].z;
+    if (z > 0) {
+      draw_disc(img, ip[occl0 + i], options_.focal_px * state.occluders[i].radius_mm / z,
+                cv::Vec3f(110, 140, 200));
+    }
+  }
+  // Lighting change, optics and sensor.
+  const double gain =
+      1.0 + options_.lighting_change * std::sin(2 * std::numbers::pi * 0.3 * state.t_s);
+  img *= gain;
+  if (options_.blur_sigma_px > 0)
+    cv::GaussianBlur(img, img, cv::Size(0, 0), options_.blur_sigma_px);
+  noise.create(H, W, CV_32FC3);
+  cv::RNG rng(0x9E3779B97F4A7C15ULL ^ (frame_index * 2 + static_cast<uint64_t>(camera)));
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sd);
+  img += noise;
+  img.convertTo(bgr8, CV_8UC3);
+  capture::Image out(W, H,
+                     options_.colour ? capture::PixelFormat::kRgb8 : capture::PixelFormat::kMono8);
+  cv::Mat dst(H, W, options_.colour ? CV_8UC3 : CV_8UC1, out.pixels.data());
+  cv::cvtColor(bgr8, dst, options_.colour ? cv::COLOR_BGR2RGB : cv::COLOR_BGR2GRAY);
+  return out;
+}
+
+}  // namespace speechface::vision
