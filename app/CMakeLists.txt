@@ -5,6 +5,12 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_executable(speechface
   src/main.cpp
   src/assets.cpp
+  src/capture_session.cpp
+  src/cmd_export.cpp
+  src/cmd_inspect.cpp
+  src/cmd_record.cpp
+  src/devices.cpp
+  src/take_report.cpp
   src/cmd_demo_corpus.cpp
   src/cmd_evaluate.cpp
   src/cmd_import_mocha.cpp
@@ -19,7 +25,7 @@ add_executable(speechface
 target_include_directories(speechface PRIVATE src)
 target_include_directories(speechface SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(speechface PRIVATE
-  speechface::audio nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  speechface::audio speechface::vision speechface::capture nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_compile_definitions(speechface PRIVATE
   SPEECHFACE_ASSETS_DIR="${SPEECHFACE_ASSETS_DIR}")
 speechface_warnings(speechface)

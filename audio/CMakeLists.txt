@@ -23,6 +23,7 @@ add_module(audio
     src/neighbour_index.cpp
     src/normalizer.cpp
     src/pitch.cpp
+    src/simulated_microphone.cpp
     src/simulated_speaker.cpp
     src/smoothing.cpp
     src/sound_file.cpp

@@ -1,7 +1,23 @@
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+
 add_module(capture
   SOURCES
+    src/audio_clock.cpp
+    src/av_ring.cpp
     src/csv.cpp
     src/frame.cpp
+    src/replay_camera.cpp
     src/sentence_script.cpp
+    src/slot_assembler.cpp
+    src/take_json.cpp
+    src/take_reader.cpp
+    src/take_recorder.cpp
+    src/take_writer.cpp
+    src/video_file.cpp
   PUBLIC
-    Threads::Threads)
+    Threads::Threads
+  PRIVATE
+    PkgConfig::LIBAV PkgConfig::SNDFILE nlohmann_json::nlohmann_json ZLIB::ZLIB)

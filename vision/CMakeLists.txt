@@ -11,6 +11,7 @@ add_module(vision
     src/marker_tracker.cpp
     src/stereo_calibration.cpp
     src/stereo_geometry.cpp
+    src/virtual_camera.cpp
     src/virtual_rig.cpp
   PUBLIC
     speechface::capture

@@ -16,5 +16,8 @@ void register_predict(CLI::App& app);
 void register_demo_corpus(CLI::App& app);
 void register_import_mocha(CLI::App& app);
 void register_start(CLI::App& app);
+void register_record(CLI::App& app);
+void register_inspect(CLI::App& app);
+void register_export(CLI::App& app);
 
 }  // namespace speechface::app

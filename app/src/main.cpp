@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   speechface::app::register_predict(app);
   speechface::app::register_demo_corpus(app);
   speechface::app::register_import_mocha(app);
+  speechface::app::register_record(app);
+  speechface::app::register_inspect(app);
+  speechface::app::register_export(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,360 @@
+#include "capture_session.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace speechface::app {
+
+using namespace std::chrono_literals;
+
+CaptureSession::CaptureSession(std::vector<std::unique_ptr<capture::Camera>> cameras,
+                               std::unique_ptr<capture::Microphone> microphone,
+                               const SessionOptions& options)
+    : cameras_(std::move(cameras)), microphone_(std::move(microphone)), options_(options) {
+  if (cameras_.empty() || cameras_.size() > 2) {
+    throw std::invalid_argument("a session takes one or two cameras");
+  }
+  for (size_t c = 0; c < cameras_.size(); ++c)
+    camera_state_.push_back(std::make_unique<DeviceState>());
+}
+
+CaptureSession::~CaptureSession() {
+  try {
+    if (recording_) stop_recording();
+  } catch (...) {
+  }
+  stop();
+}
+
+std::vector<capture::CameraDescription> CaptureSession::camera_descriptions() const {
+  return descriptions_;
+}
+
+capture::MicrophoneDescription CaptureSession::microphone_description() const {
+  return microphone_ ? microphone_->description() : capture::MicrophoneDescription{"none", 16000};
+}
+
+void CaptureSession::start() {
+  if (running_) return;
+  for (auto& cam : cameras_) cam->start();
+  if (microphone_) microphone_->start();
+  descriptions_.clear();
+  for (auto& cam : cameras_) descriptions_.push_back(cam->description());
+  // Every buffer is sized now, once.
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    const auto& d = descriptions_[c];
+    prototype_.frames[c].image = capture::Image(d.width, d.height, d.format);
+    capture::Frame f;
+    f.image = prototype_.frames[c].image;
+    frame_queues_.push_back(
+        std::make_unique<capture::SpscQueue<capture::Frame>>(options_.camera_queue, f));
+  }
+  const int rate = microphone_ ? microphone_->description().sample_rate_hz : 16000;
+  prototype_.audio.reserve(static_cast<size_t>(rate / 30 + 64));
+  capture::AudioChunk chunk;
+  chunk.samples.reserve(4096);
+  audio_queue_ = std::make_unique<capture::SpscQueue<capture::AudioChunk>>(64, chunk);
+  const double fps = descriptions_.front().fps;
+  ring_ = std::make_unique<capture::AvRing>(
+      static_cast<size_t>(std::max(8.0, std::ceil(options_.ring_seconds * fps))), prototype_);
+  fps_mark_.assign(cameras_.size(), {capture::monotonic_ns(), 0});
+  fps_.assign(cameras_.size(), 0.0);
+  running_ = true;
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    camera_state_[c]->running = true;
+    threads_.emplace_back([this, c] { camera_loop(c); });
+  }
+  if (microphone_) {
+    mic_state_.running = true;
+    threads_.emplace_back([this] { microphone_loop(); });
+  }
+  threads_.emplace_back([this] { sync_loop(); });
+}
+
+void CaptureSession::stop() {
+  if (!running_) return;
+  running_ = false;
+  for (auto& t : threads_) t.join();
+  threads_.clear();
+  for (auto& cam : cameras_) cam->stop();
+  if (microphone_) microphone_->stop();
+}
+
+void CaptureSession::camera_loop(size_t c) {
+  capture::Camera& cam = *cameras_[c];
+  DeviceState& state = *camera_state_[c];
+  capture::Frame scratch;
+  scratch.image = prototype_.frames[c].image;
+  while (running_) {
+    const capture::GrabStatus s = cam.grab(scratch, 100);
+    if (s == capture::GrabStatus::kTimeout) continue;
+    if (s != capture::GrabStatus::kFrame) {
+      std::lock_guard lock(state.error_mutex);
+      state.error = cam.last_error().empty() ? "the stream ended" : cam.last_error();
+      break;
+    }
+    scratch.info.camera = static_cast<int>(c);
+    capture::Frame* slot = frame_queues_[c]->try_begin_push();
+    if (!slot) {
+      state.queue_dropped.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
+    std::swap(*slot, scratch);  // buffers change hands; nothing is allocated
+    frame_queues_[c]->commit_push();
+  }
+  state.running = false;
+}
+
+void CaptureSession::microphone_loop() {
+  capture::AudioChunk scratch;
+  scratch.samples.reserve(4096);
+  while (running_) {
+    const capture::GrabStatus s = microphone_->read(scratch, 100);
+    if (s == capture::GrabStatus::kTimeout) continue;
+    if (s != capture::GrabStatus::kFrame) {
+      std::lock_guard lock(mic_state_.error_mutex);
+      mic_state_.error =
+          microphone_->last_error().empty() ? "the stream ended" : microphone_->last_error();
+      break;
+    }
+    capture::AudioChunk* slot = audio_queue_->try_begin_push();
+    if (!slot) {
+      mic_state_.queue_dropped.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
+    std::swap(*slot, scratch);
+    audio_queue_->commit_push();
+  }
+  mic_state_.running = false;
+}
+
+void CaptureSession::sync_loop() {
+  capture::AssemblerOptions o;
+  o.cameras = static_cast<int>(cameras_.size());
+  o.fps = descriptions_.front().fps;
+  o.sample_rate_hz = microphone_ ? microphone_->description().sample_rate_hz : 16000;
+  o.has_microphone = microphone_ != nullptr;
+  capture::SlotAssembler assembler(o);
+  std::vector<capture::Gap> gaps;
+  capture::AvSlot* open = nullptr;
+  bool ended[2] = {cameras_.size() < 1, cameras_.size() < 2};
+  bool mic_ended = microphone_ == nullptr;
+  int64_t last_seq[2] = {-1, -1};
+  while (running_) {
+    bool busy = false;
+    while (capture::AudioChunk* a = audio_queue_->front()) {
+      assembler.add_audio(*a);
+      audio_queue_->pop();
+      busy = true;
+    }
+    if (!mic_ended && microphone_ && !mic_state_.running && audio_queue_->size() == 0) {
+      mic_ended = true;
+      assembler.microphone_ended();
+      std::lock_guard lock(mic_state_.error_mutex);
+      gaps.push_back({capture::GapKind::kDeviceEnded, -1, capture::monotonic_ns(),
+                      capture::monotonic_ns(), 0, "microphone: " + mic_state_.error});
+    }
+    const capture::Frame* front[2] = {nullptr, nullptr};
+    for (size_t c = 0; c < cameras_.size(); ++c) {
+      front[c] = frame_queues_[c]->front();
+      if (!front[c] && !ended[c] && !camera_state_[c]->running) {
+        ended[c] = true;
+        assembler.camera_ended(static_cast<int>(c));
+        std::lock_guard lock(camera_state_[c]->error_mutex);
+        gaps.push_back({capture::GapKind::kDeviceEnded, static_cast<int>(c),
+                        capture::monotonic_ns(), capture::monotonic_ns(), 0,
+                        descriptions_[c].id + ": " + camera_state_[c]->error});
+      }
+    }
+    if (!open) open = &ring_->begin_write();
+    bool consumed[2] = {false, false};
+    const auto step = assembler.step(front, consumed, *open, gaps, capture::monotonic_ns());
+    for (size_t c = 0; c < cameras_.size(); ++c) {
+      if (!consumed[c]) continue;
+      const capture::Frame& f = *front[c];
+      const auto seq = static_cast<int64_t>(f.info.sequence);
+      if (last_seq[c] >= 0 && seq > last_seq[c] + 1) {
+        gaps.push_back({capture::GapKind::kCameraFrames, static_cast<int>(c), f.info.t_ns,
+                        f.info.t_ns, seq - last_seq[c] - 1,
+                        "sequence jumped from " + std::to_string(last_seq[c]) + " to " +
+                            std::to_string(seq) +
+                            " (dropped by the device, the network or a full capture queue)"});
+      }
+      if (f.info.status == capture::FrameStatus::kIncomplete) {
+        gaps.push_back(
+            {capture::GapKind::kIncompleteFrame, static_cast<int>(c), f.info.t_ns, f.info.t_ns, 1,
+             "frame " + std::to_string(seq) + " arrived incomplete (lost packets); not kept"});
+      }
+      last_seq[c] = seq;
+      frame_queues_[c]->pop();
+      busy = true;
+    }
+    if (step == capture::SlotAssembler::Step::kSlot) {
+      // Audio level of the slot, for the meter.
+      double sum = 0;
+      for (int16_t s : open->audio) sum += static_cast<double>(s) * s;
+      const double rms = open->audio.empty()
+                             ? 0
+                             : std::sqrt(sum / static_cast<double>(open->audio.size())) / 32768.0;
+      level_db_ = 20.0 * std::log10(rms + 1e-6);
+      drift_ppm_ = assembler.drift_ppm();
+      ring_->end_write();
+      open = nullptr;
+      busy = true;
+    }
+    if (!gaps.empty()) {
+      std::lock_guard lock(gaps_mutex_);
+      gaps_.insert(gaps_.end(), gaps.begin(), gaps.end());
+      gaps.clear();
+    }
+    if (!busy) std::this_thread::sleep_for(1ms);
+  }
+}
+
+void CaptureSession::recorder_loop(int64_t first_slot) {
+  capture::AvRing::Reader reader{first_slot, 0};
+  capture::AvSlot slot = prototype_;
+  uint64_t dropped_seen = 0;
+  while (reader.next < record_until_.load()) {
+    if (!running_ && reader.next >= ring_->written()) break;
+    std::vector<capture::Gap> gaps;
+    {
+      std::lock_guard lock(gaps_mutex_);
+      gaps.swap(gaps_);
+    }
+    try {
+      if (!gaps.empty()) take_->write_gaps(gaps);
+      if (ring_->read(reader, slot)) {
+        take_->write(slot, reader.dropped - dropped_seen);
+        dropped_seen = reader.dropped;
+        recorded_slots_ = take_->slots_written();
+        continue;
+      }
+    } catch (const std::exception& e) {
+      // A write error (a full disk): stop this take cleanly; what is written stays valid.
+      std::lock_guard lock(status_mutex_);
+      recording_error_ = e.what();
+      recording_ = false;
+      record_until_ = 0;
+      return;
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+}
+
+void CaptureSession::start_recording(const std::filesystem::path& dir, capture::TakeInfo info) {
+  if (!running_) throw std::logic_error("start the session before recording");
+  if (recording_) throw std::logic_error("already recording");
+  info.cameras = descriptions_;
+  info.microphone = microphone_description();
+  take_ = std::make_unique<capture::TakeRecorder>(dir, info);
+  {
+    std::lock_guard lock(status_mutex_);
+    recording_error_.clear();
+    recording_dir_ = dir.string();
+  }
+  {
+    std::lock_guard lock(gaps_mutex_);
+    gaps_.clear();
+  }
+  recorded_slots_ = 0;
+  record_until_ = INT64_MAX;
+  recording_ = true;
+  recorder_ = std::thread([this, first = ring_->written()] { recorder_loop(first); });
+}
+
+std::string CaptureSession::stop_recording() {
+  if (!take_) throw std::logic_error("not recording");
+  record_until_ = ring_->written();  // what was captured up to now goes in; nothing after
+  recording_ = false;
+  if (recorder_.joinable()) recorder_.join();
+  std::string status;
+  {
+    std::lock_guard lock(status_mutex_);
+    status = recording_error_.empty() ? "complete" : "stopped: " + recording_error_;
+    recording_dir_.clear();
+  }
+  try {
+    take_->finish(status, counters());
+  } catch (const std::exception& e) {
+    status = "stopped: " + std::string(e.what());
+  }
+  take_.reset();
+  return status;
+}
+
+std::vector<capture::DeviceCounter> CaptureSession::counters() const {
+  std::vector<capture::DeviceCounter> out;
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    const auto k = cameras_[c]->counters();
+    const std::string id = descriptions_[c].id;
+    out.push_back({id, "completed", k.completed});
+    out.push_back({id, "incomplete", k.incomplete});
+    out.push_back({id, "sequence_gaps", k.sequence_gaps});
+    out.push_back({id, "timeouts", k.timeouts});
+    out.push_back({id, "underruns", k.underruns});
+    out.push_back({id, "missing_packets", k.missing_packets});
+    out.push_back({id, "resent_packets", k.resent_packets});
+    out.push_back({id, "queue_dropped", camera_state_[c]->queue_dropped.load()});
+  }
+  if (microphone_) {
+    const auto m = microphone_->counters();
+    const std::string id = microphone_->description().id;
+    out.push_back({id, "samples", m.samples});
+    out.push_back({id, "xruns", m.xruns});
+    out.push_back({id, "suspends", m.suspends});
+    out.push_back({id, "lost_samples", m.lost_samples});
+    out.push_back({id, "queue_dropped", mic_state_.queue_dropped.load()});
+  }
+  return out;
+}
+
+SessionStatus CaptureSession::status() const {
+  SessionStatus s;
+  const int64_t now = capture::monotonic_ns();
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    DeviceStatus d;
+    d.id = c < descriptions_.size() ? descriptions_[c].id : "";
+    d.running = camera_state_[c]->running;
+    {
+      std::lock_guard lock(camera_state_[c]->error_mutex);
+      d.error = camera_state_[c]->error;
+    }
+    d.camera = cameras_[c]->counters();
+    d.queue_dropped = camera_state_[c]->queue_dropped;
+    {
+      std::lock_guard lock(fps_mutex_);
+      if (c < fps_mark_.size()) {
+        auto& [t, n] = fps_mark_[c];
+        if (now - t >= 1'000'000'000LL) {
+          fps_[c] =
+              static_cast<double>(d.camera.completed - n) * 1e9 / static_cast<double>(now - t);
+          fps_mark_[c] = {now, d.camera.completed};
+        }
+        d.fps = fps_[c];
+      }
+    }
+    s.cameras.push_back(d);
+  }
+  if (microphone_) {
+    s.microphone.id = microphone_->description().id;
+    s.microphone.running = mic_state_.running;
+    std::lock_guard lock(mic_state_.error_mutex);
+    s.microphone.error = mic_state_.error;
+    s.microphone.microphone = microphone_->counters();
+  }
+  s.slots = ring_ ? ring_->written() : 0;
+  s.audio_drift_ppm = drift_ppm_;
+  s.audio_level_db = level_db_;
+  s.recording = recording_;
+  s.recorded_slots = recorded_slots_;
+  {
+    std::lock_guard lock(status_mutex_);
+    s.recording_error = recording_error_;
+    s.recording_dir = recording_dir_;
+  }
+  return s;
+}
+
+}  // namespace speechface::app

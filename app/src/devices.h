@@ -1,0 +1,47 @@
+// Opening devices from their command-line names:
+//   cameras     virtual:0, virtual:1        the simulated rig's two cameras
+//               aravis:<id|address>         GigE Vision / USB3 Vision (Aravis)
+//               v4l2:/dev/videoN            Video4Linux2
+//               replay:<take dir>[:<cam>]   a recorded take, played back
+//   microphone  virtual                     the simulated speaker (espeak-ng)
+//               alsa:<pcm>                  an ALSA capture device, e.g. alsa:default
+//               none                        no audio
+// The virtual devices share one simulated speaker and one clock, so the
+// face's lips move with the speech.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "audio/simulated_microphone.h"
+#include "capture/camera.h"
+#include "capture/microphone.h"
+#include "vision/virtual_rig.h"
+
+namespace speechface::app {
+
+struct SimulationOptions {
+  std::vector<std::string> sentences;  // what the simulated speaker says
+  bool head_motion = true;             // gentle sway, as a speaker without a head-rest
+  bool colour = true;
+  unsigned seed = 1;
+};
+
+struct Devices {
+  std::vector<std::unique_ptr<capture::Camera>> cameras;
+  std::unique_ptr<capture::Microphone> microphone;
+  // Set when virtual devices are in use.
+  std::shared_ptr<const audio::SpeakerTimeline> speaker;
+  std::shared_ptr<const vision::VirtualRig> rig;
+};
+
+// Throws naming the device spec that cannot be opened and what is accepted.
+Devices open_devices(const std::vector<std::string>& cameras, const std::string& microphone,
+                     const capture::CameraSettings& settings, const SimulationOptions& sim);
+
+// The simulated rig's state at time t: the speaker's lips and a gentle sway.
+vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s,
+                                 bool head_motion);
+
+}  // namespace speechface::app

@@ -1,0 +1,73 @@
+// The simulated speaker as a microphone and a face: it speaks a script's
+// sentences one after another (espeak-ng, simulated_speaker.h) with pauses
+// between them, round and round, and says at any time what its lips do, so
+// the virtual cameras' face moves in step with the sound.
+//
+// SpeakerTimeline is immutable once built: samples() and lips_at() are
+// thread-safe. SimulatedMicrophone is a capture::Microphone over it, paced in
+// real time (or as fast as read, for tests).
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "audio/simulated_speaker.h"
+#include "capture/microphone.h"
+
+namespace speechface::audio {
+
+struct TimelineSentence {
+  std::string text;
+  int64_t first_sample = 0;  // where it starts in the timeline
+  SimulatedTake take;
+};
+
+class SpeakerTimeline {
+ public:
+  // Speaks each sentence once, `pause_s` of silence before each one.
+  SpeakerTimeline(const std::vector<std::string>& sentences, double pause_s = 0.8,
+                  unsigned seed = 1);
+
+  int sample_rate_hz() const { return 16000; }
+  int64_t length_samples() const { return length_; }
+  // Samples [first, first + n) of the endlessly repeated timeline.
+  void samples(int64_t first, int64_t n, int16_t* out) const;
+  // v1..v4 (mm, from neutral) at time t_s of the repeated timeline.
+  std::array<double, 4> lips_at(double t_s) const;
+  // The sentence being spoken at t_s, or "" in a pause.
+  std::string sentence_at(double t_s) const;
+  const std::vector<TimelineSentence>& sentences() const { return sentences_; }
+
+ private:
+  const TimelineSentence* at(int64_t sample, int64_t* offset) const;
+  std::vector<TimelineSentence> sentences_;
+  int64_t length_ = 0;
+};
+
+class SimulatedMicrophone : public capture::Microphone {
+ public:
+  // `epoch` is shared with the virtual cameras: the first device to start sets it.
+  SimulatedMicrophone(std::shared_ptr<const SpeakerTimeline> timeline,
+                      std::shared_ptr<std::atomic<int64_t>> epoch, bool realtime = true);
+
+  capture::MicrophoneDescription description() const override;
+  void start() override;
+  capture::GrabStatus read(capture::AudioChunk& out, int timeout_ms) override;
+  void stop() override;
+  capture::MicrophoneCounters counters() const override;
+  std::string last_error() const override { return {}; }
+
+ private:
+  std::shared_ptr<const SpeakerTimeline> timeline_;
+  std::shared_ptr<std::atomic<int64_t>> epoch_;
+  bool realtime_;
+  int64_t epoch_ns_ = 0;
+  int64_t next_sample_ = 0;
+  std::atomic<uint64_t> samples_{0};
+  bool running_ = false;
+};
+
+}  // namespace speechface::audio

@@ -1,0 +1,60 @@
+// A camera, whatever its backend (Aravis, V4L2, replay, the virtual rig).
+// The application's capture thread calls grab() in a loop; everything else is
+// set-up. grab() reuses the caller's Frame buffers (no allocation once they
+// have the right size), never logs and returns a status instead of throwing.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "capture/frame.h"
+#include "capture/take.h"
+
+namespace speechface::capture {
+
+struct CameraSettings {
+  int width = 0;  // 0: the device's full sensor or default
+  int height = 0;
+  int offset_x = 0;  // region of interest
+  int offset_y = 0;
+  double fps = 60.0;          // §3: 60 frames per second
+  double exposure_us = -1.0;  // < 0: leave the device's setting
+  double gain_db = -1.0;      // < 0: leave the device's setting
+  std::string pixel_format;  // "" picks one: Mono8, RGB8, Bayer*8 (Aravis); GREY, YUYV, MJPG (V4L2)
+  bool external_trigger = false;
+  bool packet_resend = true;  // GigE Vision: ask for lost packets again
+  int buffers = 16;           // pre-allocated stream buffers
+  bool realtime = true;       // replay and virtual cameras: pace at the recorded rate
+};
+
+// Counters since start(); read from any thread.
+struct CameraCounters {
+  uint64_t completed = 0;      // good frames delivered
+  uint64_t incomplete = 0;     // frames with lost data (never delivered as good)
+  uint64_t sequence_gaps = 0;  // frames the sequence numbers say never came
+  uint64_t timeouts = 0;
+  uint64_t underruns = 0;        // the device had no free buffer
+  uint64_t missing_packets = 0;  // GigE Vision
+  uint64_t resent_packets = 0;   // GigE Vision
+};
+
+enum class GrabStatus : int { kInvalid = 0, kFrame = 1, kTimeout = 2, kEnded = 3, kError = 4 };
+
+class Camera {
+ public:
+  virtual ~Camera() = default;
+  // Valid after start(): the id and the negotiated size, format and rate.
+  virtual CameraDescription description() const = 0;
+  // Opens and configures the device and starts streaming; throws on failure
+  // with a message that says what to do.
+  virtual void start() = 0;
+  // The next frame, waiting up to `timeout_ms`. kFrame fills `out` (status
+  // kOk or kIncomplete); kEnded/kError mean the stream is over (last_error()).
+  virtual GrabStatus grab(Frame& out, int timeout_ms) = 0;
+  virtual void stop() = 0;
+  virtual CameraCounters counters() const = 0;
+  virtual std::string last_error() const = 0;
+};
+
+}  // namespace speechface::capture

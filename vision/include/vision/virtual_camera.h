@@ -1,0 +1,48 @@
+// One camera of the virtual rig as a capture::Camera backend, so the same
+// ring, recorder and tracker run on it as on real cameras. Frame k is the rig
+// at time t = k/fps after the shared epoch; `state_at` says what the face does
+// then (the simulated speaker's lips, head motion). Realtime, it runs free like
+// a real camera: grab() sleeps until the next frame's time, and frames that
+// were due while nobody grabbed (more than 3 periods late) are gone, as
+// sequence gaps; otherwise frames come as fast as they render. Each frame is
+// stamped with its exposure time. Thread safety: grab() from one capture
+// thread; counters() anywhere.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+
+#include "capture/camera.h"
+#include "vision/virtual_rig.h"
+
+namespace speechface::vision {
+
+class VirtualCamera : public capture::Camera {
+ public:
+  using StateAt = std::function<RigState(double t_s)>;
+  // `epoch` is shared by the simulated devices: the first to start sets it.
+  VirtualCamera(std::shared_ptr<const VirtualRig> rig, int camera, StateAt state_at,
+                std::shared_ptr<std::atomic<int64_t>> epoch,
+                const capture::CameraSettings& settings = {});
+
+  capture::CameraDescription description() const override;
+  void start() override;
+  capture::GrabStatus grab(capture::Frame& out, int timeout_ms) override;
+  void stop() override;
+  capture::CameraCounters counters() const override;
+  std::string last_error() const override { return {}; }
+
+ private:
+  std::shared_ptr<const VirtualRig> rig_;
+  int camera_;
+  StateAt state_at_;
+  capture::CameraSettings settings_;
+  std::shared_ptr<std::atomic<int64_t>> epoch_;
+  uint64_t next_ = 0;
+  std::atomic<uint64_t> completed_{0};
+  std::atomic<uint64_t> skipped_{0};
+  bool running_ = false;
+};
+
+}  // namespace speechface::vision
