@@ -2,8 +2,9 @@ find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
-add_executable(speechface
-  src/main.cpp
+# Everything but main(): the commands, the live pipeline and its wiring, as a
+# library the tests link too.
+add_library(speechface_app STATIC
   src/assets.cpp
   src/capture_session.cpp
   src/cmd_export.cpp
@@ -22,10 +23,15 @@ add_executable(speechface
   src/evaluation_report.cpp
   src/model_options.cpp
   src/trajectory_plot.cpp)
-target_include_directories(speechface PRIVATE src)
-target_include_directories(speechface SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(speechface PRIVATE
-  speechface::audio speechface::vision speechface::capture nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-target_compile_definitions(speechface PRIVATE
-  SPEECHFACE_ASSETS_DIR="${SPEECHFACE_ASSETS_DIR}")
+target_include_directories(speechface_app PUBLIC src)
+target_include_directories(speechface_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(speechface_app PUBLIC
+  speechface::audio speechface::vision speechface::capture nlohmann_json::nlohmann_json
+  PRIVATE ${OpenCV_LIBS})
+target_compile_definitions(speechface_app PRIVATE SPEECHFACE_ASSETS_DIR="${SPEECHFACE_ASSETS_DIR}")
+speechface_warnings(speechface_app)
+
+add_executable(speechface src/main.cpp)
+target_link_libraries(speechface PRIVATE speechface_app)
 speechface_warnings(speechface)
+

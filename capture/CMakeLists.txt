@@ -1,10 +1,15 @@
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
+pkg_check_modules(ALSA REQUIRED IMPORTED_TARGET alsa)
+pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 
 add_module(capture
   SOURCES
+    src/alsa_microphone.cpp
+    src/aravis_camera.cpp
     src/audio_clock.cpp
     src/av_ring.cpp
     src/csv.cpp
@@ -20,4 +25,4 @@ add_module(capture
   PUBLIC
     Threads::Threads
   PRIVATE
-    PkgConfig::LIBAV PkgConfig::SNDFILE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+    PkgConfig::ALSA PkgConfig::ARAVIS PkgConfig::SOXR PkgConfig::LIBAV PkgConfig::SNDFILE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -157,6 +157,13 @@ void CaptureSession::sync_loop() {
     }
     const capture::Frame* front[2] = {nullptr, nullptr};
     for (size_t c = 0; c < cameras_.size(); ++c) {
+      // A late fragment of a frame already accounted for (a damaged GigE frame
+      // can come twice): not a new frame, not a new gap.
+      while (const capture::Frame* f = frame_queues_[c]->front()) {
+        if (last_seq[c] < 0 || static_cast<int64_t>(f->info.sequence) > last_seq[c]) break;
+        camera_state_[c]->late_fragments.fetch_add(1, std::memory_order_relaxed);
+        frame_queues_[c]->pop();
+      }
       front[c] = frame_queues_[c]->front();
       if (!front[c] && !ended[c] && !camera_state_[c]->running) {
         ended[c] = true;
@@ -243,7 +250,27 @@ void CaptureSession::recorder_loop(int64_t first_slot) {
   }
 }
 
-void CaptureSession::start_recording(const std::filesystem::path& dir, capture::TakeInfo info) {
+bool CaptureSession::wait_until_streaming(int frames, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  capture::AvSlot slot = prototype_;
+  while (std::chrono::steady_clock::now() < deadline) {
+    bool ready = ring_->written() >= frames;
+    for (size_t c = 0; c < cameras_.size() && ready; ++c) {
+      const capture::CameraCounters k = cameras_[c]->counters();
+      ready = k.completed + k.incomplete >= static_cast<uint64_t>(frames);
+    }
+    // The newest slot holds every camera's frame: the streams are in step.
+    if (ready && ring_->read_latest(slot)) {
+      for (size_t c = 0; c < cameras_.size(); ++c) ready = ready && slot.has_frame[c];
+      if (ready) return true;
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+int64_t CaptureSession::start_recording(const std::filesystem::path& dir, capture::TakeInfo info,
+                                        int64_t max_slots) {
   if (!running_) throw std::logic_error("start the session before recording");
   if (recording_) throw std::logic_error("already recording");
   info.cameras = descriptions_;
@@ -259,14 +286,17 @@ void CaptureSession::start_recording(const std::filesystem::path& dir, capture::
     gaps_.clear();
   }
   recorded_slots_ = 0;
-  record_until_ = INT64_MAX;
+  const int64_t first = ring_->written();
+  record_until_ = max_slots >= 0 ? first + max_slots : INT64_MAX;
   recording_ = true;
-  recorder_ = std::thread([this, first = ring_->written()] { recorder_loop(first); });
+  recorder_ = std::thread([this, first] { recorder_loop(first); });
+  return first;
 }
 
 std::string CaptureSession::stop_recording() {
   if (!take_) throw std::logic_error("not recording");
-  record_until_ = ring_->written();  // what was captured up to now goes in; nothing after
+  // What was captured up to now goes in (within the slot limit); nothing after.
+  record_until_ = std::min(record_until_.load(), ring_->written());
   recording_ = false;
   if (recorder_.joinable()) recorder_.join();
   std::string status;
@@ -297,6 +327,7 @@ std::vector<capture::DeviceCounter> CaptureSession::counters() const {
     out.push_back({id, "missing_packets", k.missing_packets});
     out.push_back({id, "resent_packets", k.resent_packets});
     out.push_back({id, "queue_dropped", camera_state_[c]->queue_dropped.load()});
+    out.push_back({id, "late_fragments", camera_state_[c]->late_fragments.load()});
   }
   if (microphone_) {
     const auto m = microphone_->counters();

@@ -69,9 +69,17 @@ class CaptureSession {
   std::vector<capture::CameraDescription> camera_descriptions() const;
   capture::MicrophoneDescription microphone_description() const;
 
-  // Records from the next slot on into a new take directory.
-  void start_recording(const std::filesystem::path& dir, capture::TakeInfo info);
-  // Stops and finishes the take; returns its final status line.
+  // Waits until every camera has delivered `frames` frames in pairs with the
+  // others (the start-up transient is over); false on timeout.
+  bool wait_until_streaming(int frames, double timeout_s);
+
+  // Records from the next slot on into a new take directory, at most
+  // `max_slots` slots when given (the take then ends by itself); returns the
+  // first slot's index.
+  int64_t start_recording(const std::filesystem::path& dir, capture::TakeInfo info,
+                          int64_t max_slots = -1);
+  // Stops and finishes the take with everything captured so far (or up to its
+  // slot limit); returns the take's final status line.
   std::string stop_recording();
 
  private:
@@ -96,6 +104,7 @@ class CaptureSession {
   struct DeviceState {
     std::atomic<bool> running{false};
     std::atomic<uint64_t> queue_dropped{0};
+    std::atomic<uint64_t> late_fragments{0};  // repeated pieces of frames already seen
     mutable std::mutex error_mutex;
     std::string error;
   };

@@ -32,6 +32,9 @@ struct RecordArgs {
   std::string calib;
   double fps = 60;
   bool fast = false;
+  bool pace_mic = false;
+  std::string codec = "ffvhuff";
+  std::string pixel_format;
 };
 
 std::string utc_now() {
@@ -45,27 +48,41 @@ void run_record(const RecordArgs& a) {
   capture::CameraSettings settings;
   settings.fps = a.fps;
   settings.realtime = !a.fast;
+  settings.pixel_format = a.pixel_format;
   SimulationOptions sim;
+  sim.pace_microphone = a.pace_mic;
   sim.sentences = a.sentence.empty()
                       ? capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"))
                       : std::vector<std::string>{a.sentence};
   Devices devices = open_devices(a.cameras, a.mic, settings, sim);
   CaptureSession session(std::move(devices.cameras), std::move(devices.microphone));
   session.start();
+  // Record once every stream flows in step, as an operator starts on a running preview.
+  if (!session.wait_until_streaming(30, 10.0)) {
+    const SessionStatus st = session.status();
+    std::string why;
+    for (const auto& c : st.cameras) {
+      why += "\n  " + c.id + ": " +
+             (c.running ? std::to_string(c.camera.completed) + " frames" : "stopped: " + c.error);
+    }
+    throw std::runtime_error("the cameras did not start streaming together within 10 s:" + why);
+  }
   capture::TakeInfo info;
   info.speaker = a.speaker;
   info.sentence = a.sentence;
   info.repetition = a.repetition;
   info.calibration_file = a.calib;
   info.start_time_utc = utc_now();
-  session.start_recording(a.out, info);
+  info.video_codec = a.codec;
+  const auto slots =
+      static_cast<int64_t>(std::llround(a.seconds * session.camera_descriptions().front().fps));
+  session.start_recording(a.out, info, slots);
   g_interrupted = false;
   std::signal(SIGINT, [](int) { g_interrupted = true; });
   std::signal(SIGTERM, [](int) { g_interrupted = true; });
-  const auto start = std::chrono::steady_clock::now();
   std::string stop_reason;
   while (!g_interrupted) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const SessionStatus st = session.status();
     if (!st.recording) {
       stop_reason = st.recording_error;
@@ -74,10 +91,7 @@ void run_record(const RecordArgs& a) {
     bool any_camera = false;
     for (const auto& c : st.cameras) any_camera = any_camera || c.running;
     if (!any_camera) break;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (elapsed >= a.seconds && !a.fast) break;
-    if (a.fast && static_cast<double>(st.recorded_slots) >= a.seconds * a.fps) break;
+    if (st.recorded_slots >= slots) break;  // exactly the asked length
   }
   const std::string status = session.stop_recording();
   session.stop();
@@ -118,6 +132,14 @@ void register_record(CLI::App& app) {
       ->check(CLI::Range(1.0, 240.0))
       ->capture_default_str();
   c->add_flag("--fast", args->fast, "Virtual and replay devices as fast as possible (tests)");
+  c->add_flag("--pace-mic", args->pace_mic,
+              "Keep real time for an ALSA device that runs faster (the null or file plugin)");
+  c->add_option("--codec", args->codec,
+                "Lossless video codec: ffvhuff (fast) or ffv1 (smaller, slower)")
+      ->check(CLI::IsMember({"ffvhuff", "ffv1"}))
+      ->capture_default_str();
+  c->add_option("--pixel-format", args->pixel_format,
+                "Camera pixel format, e.g. Mono8, RGB8, BayerRG8");
   c->callback([args] { run_record(*args); });
 }
 

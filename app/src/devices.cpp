@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "assets.h"
+#include "capture/alsa_microphone.h"
+#include "capture/aravis_camera.h"
 #include "capture/replay_camera.h"
 #include "vision/virtual_camera.h"
 
@@ -68,9 +70,14 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
         cam = std::stoi(arg.substr(last + 1));
       }
       d.cameras.push_back(std::make_unique<capture::ReplayCamera>(dir, cam, settings));
-    } else if (kind == "aravis" || kind == "v4l2") {
-      throw std::invalid_argument("camera '" + spec + "': the " + kind +
-                                  " backend is not built yet");
+    } else if (kind == "aravis") {
+      if (arg.empty()) {
+        throw std::invalid_argument("camera '" + spec +
+                                    "': name the camera, e.g. aravis:127.0.0.1");
+      }
+      d.cameras.push_back(capture::make_aravis_camera(arg, settings));
+    } else if (kind == "v4l2") {
+      throw std::invalid_argument("camera '" + spec + "': the v4l2 backend is not built yet");
     } else {
       throw std::invalid_argument("camera '" + spec +
                                   "': unknown; use virtual:0|1, aravis:<id>, v4l2:/dev/videoN or "
@@ -82,8 +89,9 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
     d.microphone =
         std::make_unique<audio::SimulatedMicrophone>(d.speaker, epoch, settings.realtime);
   } else if (microphone.rfind("alsa:", 0) == 0) {
-    throw std::invalid_argument("microphone '" + microphone +
-                                "': the ALSA backend is not built yet");
+    capture::MicrophoneSettings m;
+    m.pace = sim.pace_microphone;
+    d.microphone = capture::make_alsa_microphone(microphone.substr(5), m);
   } else if (microphone != "none") {
     throw std::invalid_argument("microphone '" + microphone + "': use virtual, alsa:<pcm> or none");
   }

@@ -26,6 +26,7 @@ struct SimulationOptions {
   bool head_motion = true;             // gentle sway, as a speaker without a head-rest
   bool colour = true;
   unsigned seed = 1;
+  bool pace_microphone = false;  // ALSA devices faster than real time (null/file plugins)
 };
 
 struct Devices {

@@ -91,10 +91,7 @@ SlotAssembler::Step SlotAssembler::step(const Frame* const front[2], bool consum
   const int64_t half_period = static_cast<int64_t>(5e8 / o_.fps);
   const Frame* f[2] = {front[0], o_.cameras > 1 ? front[1] : nullptr};
   for (int c = 0; c < 2; ++c) {
-    if (f[c] && f[c]->info.sequence != front_seq_[c]) {
-      front_seq_[c] = f[c]->info.sequence;
-      front_seen_ns_[c] = now_ns;
-    }
+    if (f[c]) last_seen_ns_[c] = now_ns;
   }
   bool use[2] = {false, false};
   bool unpaired = false;
@@ -112,7 +109,7 @@ SlotAssembler::Step SlotAssembler::step(const Frame* const front[2], bool consum
       const int other = 1 - c;
       if (ended_[other]) {
         use[c] = true;
-      } else if (now_ns - front_seen_ns_[c] > o_.unpaired_after_ns) {
+      } else if (now_ns - last_seen_ns_[other] > o_.unpaired_after_ns) {
         use[c] = true;
         unpaired = true;
       }

@@ -189,6 +189,14 @@ bool TakeReader::next_frame(int camera, FrameRecord& record, Image& image) {
   if (camera < 0 || static_cast<size_t>(camera) >= s.info.cameras.size()) {
     throw std::out_of_range("take has no camera " + std::to_string(camera));
   }
+  size_t& i = s.cursor[camera];
+  auto kept_from = [&](size_t from) {
+    for (size_t j = from; j < s.frames.size(); ++j) {
+      if (s.frames[j].camera == camera && s.frames[j].video_index >= 0) return true;
+    }
+    return false;
+  };
+  if (!kept_from(i)) return false;  // nothing (more) was kept for this camera
   auto& video = s.videos[camera];
   if (!video) {
     video =
@@ -199,7 +207,6 @@ bool TakeReader::next_frame(int camera, FrameRecord& record, Image& image) {
                                ": size or format differs from take.json");
     }
   }
-  size_t& i = s.cursor[camera];
   for (; i < s.frames.size(); ++i) {
     const FrameRecord& r = s.frames[i];
     if (r.camera != camera || r.video_index < 0) continue;

@@ -5,8 +5,8 @@
 // Pairing: the oldest frames of the two cameras pair when their times are
 // within half a frame period; otherwise the older one goes out alone as an
 // unpaired slot (counted and logged as a gap) once the other camera has shown
-// a later frame, or nothing for `unpaired_after_ns` since this frame reached
-// the assembler; with a camera ended, the other's frames go out alone. Audio: slot k's span starts
+// a later frame, or has shown nothing for `unpaired_after_ns`; with a camera
+// ended, the other's frames go out alone. Audio: slot k's span starts
 // where slot k−1's ended (no sample counted twice or skipped) and ends at the sample of t_k + 1/60
 // s by the audio clock (audio_clock.h); samples of the span that never arrived are counted as lost,
 // never filled in.
@@ -56,8 +56,7 @@ class SlotAssembler {
   AudioClock clock_;
   bool ended_[2] = {false, false};
   bool mic_ended_ = false;
-  uint64_t front_seq_[2] = {UINT64_MAX, UINT64_MAX};  // the front frame last seen
-  int64_t front_seen_ns_[2] = {0, 0};                 // when it was first seen
+  int64_t last_seen_ns_[2] = {0, 0};  // when each camera last had a frame waiting
   // Received audio: samples [buffer_first_, buffer_first_ + buffer_.size()).
   std::deque<int16_t> buffer_;
   int64_t buffer_first_ = -1;

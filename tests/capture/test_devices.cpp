@@ -1,0 +1,315 @@
+// Real devices without hardware: GigE Vision cameras (arv-fake-gv-camera on
+// loopback), an ALSA microphone (the file plugin) and the simulated rig, through
+// the whole capture session: threads, ring, recorder, take.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <thread>
+
+#include "capture/take.h"
+#include "capture_session.h"
+#include "child_process.h"
+#include "devices.h"
+#include "test_paths.h"
+
+namespace speechface {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A raw 16 kHz S16_LE file behind an ALSA pcm "sftest" (file plugin, null
+// slave), set up through $HOME/.asoundrc for this test process.
+std::filesystem::path alsa_file_microphone(const std::filesystem::path& home, double seconds) {
+  const auto raw = home / "speech.raw";
+  std::ofstream out(raw, std::ios::binary);
+  for (int64_t i = 0; i < static_cast<int64_t>(seconds * 16000); ++i) {
+    const auto v = static_cast<int16_t>((i * 7919) % 20000 - 10000);  // every sample distinct-ish
+    out.write(reinterpret_cast<const char*>(&v), 2);
+  }
+  out.close();
+  std::ofstream(home / ".asoundrc")
+      << "pcm.sftest {\n type file\n slave.pcm \"null\"\n file \"/dev/null\"\n infile \""
+      << raw.string() << "\"\n format \"raw\"\n}\n";
+  setenv("HOME", home.c_str(), 1);
+  return raw;
+}
+
+std::vector<int16_t> read_raw(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::vector<int16_t> v(std::filesystem::file_size(p) / 2);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(v.size() * 2));
+  return v;
+}
+
+// The fake camera's test pattern: p(x, y) = (p(0, 0) + x + y) mod 255.
+bool is_fake_pattern(const capture::Image& img) {
+  const int base = img.pixels[0];
+  for (int y = 0; y < img.height; ++y) {
+    const uint8_t* row = img.row(y);
+    for (int x = 0; x < img.width; ++x) {
+      if (row[x] != (base + x + y) % 255) return false;
+    }
+  }
+  return true;
+}
+
+// Frame slots the source itself skipped (Aravis's fake camera stalls ~100 ms
+// when a control packet meets a frame deadline: AravisProject/aravis#1089),
+// from its frame timestamps.
+int64_t source_skipped_slots(const std::vector<capture::FrameRecord>& frames, int camera,
+                             double fps) {
+  int64_t skipped = 0, last = -1;
+  for (const auto& f : frames) {
+    if (f.camera != camera) continue;
+    if (last >= 0)
+      skipped +=
+          std::max<int64_t>(0, std::llround(static_cast<double>(f.t_ns - last) * fps / 1e9) - 1);
+    last = f.t_ns;
+  }
+  return skipped;
+}
+
+struct Recorded {
+  std::filesystem::path dir;
+  int64_t first_slot = 0;
+};
+
+Recorded record(app::Devices devices, const std::filesystem::path& dir, int slots,
+                const std::function<void(int64_t)>& during = {}) {
+  app::CaptureSession session(std::move(devices.cameras), std::move(devices.microphone));
+  session.start();
+  EXPECT_TRUE(session.wait_until_streaming(30, 10.0));
+  Recorded r{dir, session.start_recording(dir, capture::TakeInfo{}, slots)};
+  const auto start = std::chrono::steady_clock::now();
+  while (session.status().recorded_slots < slots &&
+         std::chrono::steady_clock::now() - start < 60s) {
+    std::this_thread::sleep_for(20ms);
+    if (during) during(session.status().slots - r.first_slot);
+  }
+  const std::string status = session.stop_recording();
+  session.stop();
+  EXPECT_EQ(status, "complete");
+  return r;
+}
+
+capture::CameraSettings gige_settings(int width = 648, int height = 484) {
+  capture::CameraSettings s;
+  s.width = width;  // §3: 648×484 at 60 fps
+  s.height = height;
+  s.fps = 60;
+  return s;
+}
+
+TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
+  auto cam_a = test::start_fake_gige_camera(11);
+  auto cam_b = test::start_fake_gige_camera(12);
+  if (!cam_a || !cam_b)
+    GTEST_SKIP() << "arv-fake-gv-camera-0.8 or loopback aliases (root) unavailable";
+  const auto home = test::fresh_temp_dir("gige-home");
+  const auto raw = alsa_file_microphone(home, 14.0);
+  app::SimulationOptions sim;
+  sim.pace_microphone = true;
+  const auto dir = test::fresh_temp_dir("gige") / "take";
+  record(app::open_devices({"aravis:127.0.0.11", "aravis:127.0.0.12"}, "alsa:sftest",
+                           gige_settings(), sim),
+         dir, 600);
+
+  capture::TakeReader take(dir);
+  const capture::TakeSummary s = take.summarize();
+  EXPECT_EQ(s.slots, 600);
+  for (int c = 0; c < 2; ++c) {
+    // Nothing the camera sent was lost: its sequence numbers run without a gap...
+    uint64_t first = UINT64_MAX, last = 0;
+    int64_t n = 0;
+    for (const auto& f : take.frames()) {
+      if (f.camera != c) continue;
+      first = std::min(first, f.sequence);
+      last = std::max(last, f.sequence);
+      ++n;
+      EXPECT_EQ(f.status, capture::FrameStatus::kOk);
+    }
+    EXPECT_EQ(static_cast<int64_t>(last - first + 1), n) << "camera " << c;
+    EXPECT_EQ(s.cameras[static_cast<size_t>(c)].missing, 0);
+    // ...and with the slots the fake camera itself skipped, the take holds 600 ± 1 frames.
+    const int64_t skipped = source_skipped_slots(take.frames(), c, 60.0);
+    EXPECT_NEAR(static_cast<double>(n + skipped), 600.0, 1.0)
+        << "camera " << c << ": " << n << " frames, " << skipped << " skipped by the source";
+    RecordProperty("camera" + std::to_string(c) + "_frames", std::to_string(n));
+  }
+  // Every slot pairs, except where one camera's source skipped (its partner is alone).
+  const int64_t unpaired = s.slots - s.pairs;
+  EXPECT_LE(unpaired, source_skipped_slots(take.frames(), 0, 60.0) +
+                          source_skipped_slots(take.frames(), 1, 60.0) + 1);
+  // Every kept frame is the camera's pattern, bit for bit.
+  capture::FrameRecord rec;
+  capture::Image img;
+  int checked = 0;
+  while (take.next_frame(0, rec, img) && checked < 100) {
+    EXPECT_EQ(img.width, 648);
+    EXPECT_TRUE(is_fake_pattern(img)) << "frame " << rec.sequence;
+    ++checked;
+  }
+  // The audio is the input file, bit for bit, over the recorded span.
+  const std::vector<int16_t> input = read_raw(raw);
+  const std::vector<int16_t> wav = take.audio();
+  ASSERT_FALSE(take.audio_chunks().empty());
+  const auto offset = static_cast<size_t>(take.audio_chunks().front().first_sample);
+  ASSERT_LE(offset + wav.size(), input.size());
+  EXPECT_NEAR(static_cast<double>(wav.size()), 160000.0, 400.0);
+  EXPECT_TRUE(
+      std::equal(wav.begin(), wav.end(), input.begin() + static_cast<std::ptrdiff_t>(offset)));
+  EXPECT_EQ(s.audio_gaps, 0);
+}
+
+TEST(GigE, LostPacketsNeverGiveACorruptFrameAndEveryMissingOneIsListed) {
+  auto cam = test::start_fake_gige_camera(13, 50);  // 5 % of packets lost
+  if (!cam) GTEST_SKIP() << "arv-fake-gv-camera-0.8 or loopback aliases (root) unavailable";
+  // Small frames (14 packets), so that about half arrive whole at 5 % loss.
+  auto settings = gige_settings(160, 120);
+  settings.packet_resend = false;  // let the loss show as incomplete frames
+  const auto dir = test::fresh_temp_dir("gige-loss") / "take";
+  record(app::open_devices({"aravis:127.0.0.13"}, "none", settings, {}), dir, 180);
+  capture::TakeReader take(dir);
+  int64_t ok = 0, incomplete = 0;
+  uint64_t first = UINT64_MAX, last = 0;
+  for (const auto& f : take.frames()) {
+    first = std::min(first, f.sequence);
+    last = std::max(last, f.sequence);
+    if (f.status == capture::FrameStatus::kOk) ++ok;
+    if (f.status == capture::FrameStatus::kIncomplete) {
+      ++incomplete;
+      EXPECT_EQ(f.video_index, -1) << "an incomplete frame's pixels were kept";
+    }
+  }
+  EXPECT_GT(incomplete, 0) << "5 % packet loss without resend should damage frames";
+  EXPECT_GT(ok, 0);
+  const capture::TakeSummary s = take.summarize();
+  int64_t listed_gaps = 0;
+  for (const auto& g : s.gaps) {
+    if (g.kind == capture::GapKind::kIncompleteFrame || g.kind == capture::GapKind::kCameraFrames)
+      listed_gaps += g.count;
+  }
+  // Every frame of the sequence is either kept good or listed missing.
+  EXPECT_EQ(ok + listed_gaps, static_cast<int64_t>(last - first + 1));
+  EXPECT_EQ(s.cameras[0].frames, ok);
+  EXPECT_EQ(s.cameras[0].missing, listed_gaps);
+  capture::FrameRecord rec;
+  capture::Image img;
+  int64_t decoded = 0;
+  while (take.next_frame(0, rec, img)) {
+    EXPECT_TRUE(is_fake_pattern(img)) << "frame " << rec.sequence << " kept as good is corrupt";
+    ++decoded;
+  }
+  EXPECT_EQ(decoded, ok);
+}
+
+TEST(GigE, PacketLossIsCountedWithResendOn) {
+  // Aravis asks for lost packets again; the 0.8 fake camera does not answer
+  // resend requests, so here the loss shows in Aravis's missing-packet count,
+  // which reaches the take's counters, and every kept frame is still exact.
+  auto cam = test::start_fake_gige_camera(16, 50);
+  if (!cam) GTEST_SKIP() << "arv-fake-gv-camera-0.8 or loopback aliases (root) unavailable";
+  const auto dir = test::fresh_temp_dir("gige-resend") / "take";
+  record(app::open_devices({"aravis:127.0.0.16"}, "none", gige_settings(160, 120), {}), dir, 120);
+  capture::TakeReader take(dir);
+  uint64_t missing = 0;
+  for (const auto& c : take.counters()) {
+    if (c.name == "missing_packets") missing = c.value;
+  }
+  EXPECT_GT(missing, 0u);
+  capture::FrameRecord rec;
+  capture::Image img;
+  int64_t good = 0;
+  while (take.next_frame(0, rec, img)) {
+    EXPECT_TRUE(is_fake_pattern(img));
+    ++good;
+  }
+  EXPECT_GT(good, 10);
+}
+
+TEST(GigE, ACameraKilledMidTakeEndsItsStreamWhileTheRestContinues) {
+  auto cam_a = test::start_fake_gige_camera(14);
+  auto cam_b = test::start_fake_gige_camera(15);
+  if (!cam_a || !cam_b)
+    GTEST_SKIP() << "arv-fake-gv-camera-0.8 or loopback aliases (root) unavailable";
+  const auto home = test::fresh_temp_dir("gige-kill-home");
+  alsa_file_microphone(home, 10.0);
+  app::SimulationOptions sim;
+  sim.pace_microphone = true;
+  const auto dir = test::fresh_temp_dir("gige-kill") / "take";
+  bool killed = false;
+  record(app::open_devices({"aravis:127.0.0.14", "aravis:127.0.0.15"}, "alsa:sftest",
+                           gige_settings(), sim),
+         dir, 360, [&](int64_t slots) {
+           if (!killed && slots >= 90) {
+             cam_b->kill(SIGKILL);  // the second camera's process dies 1.5 s in
+             killed = true;
+           }
+         });
+  capture::TakeReader take(dir);
+  const capture::TakeSummary s = take.summarize();
+  bool ended = false;
+  for (const auto& g : s.gaps) {
+    if (g.kind == capture::GapKind::kDeviceEnded && g.device == 1) {
+      ended = true;
+      EXPECT_NE(g.reason.find("stopped or was disconnected"), std::string::npos) << g.reason;
+    }
+  }
+  EXPECT_TRUE(ended) << "the killed camera's end is logged";
+  EXPECT_GE(s.cameras[0].frames, 355);                                // the other camera went on
+  EXPECT_LT(s.cameras[1].frames, 130);                                // the killed one stopped
+  EXPECT_NEAR(static_cast<double>(s.audio_samples), 96000.0, 600.0);  // and so did the audio
+  EXPECT_EQ(s.slots, 360);
+}
+
+TEST(Recorder, KillNineLeavesATakeThatInspectOpens) {
+  const auto dir = test::fresh_temp_dir("kill9") / "take";
+  test::ChildProcess rec({test::speechface_binary().string(), "record", "--camera", "virtual:0",
+                          "--camera", "virtual:1", "--mic", "virtual", "--seconds", "60", "--out",
+                          dir.string()});
+  // Wait until recording has gone on for a few seconds.
+  for (int i = 0; i < 300 && !std::filesystem::exists(dir / "frames.csv"); ++i)
+    std::this_thread::sleep_for(100ms);
+  std::this_thread::sleep_for(3500ms);
+  rec.kill(SIGKILL);
+  rec.wait();
+  const auto r = test::run_command(test::speechface_binary().string() + " inspect " + dir.string() +
+                                   " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const capture::TakeSummary s = capture::TakeReader(dir).summarize();
+  EXPECT_EQ(s.info.status, "recording");
+  EXPECT_GE(s.cameras[0].frames, 120);  // ≥ 2 of the ~3.5 s survive
+  EXPECT_GE(s.audio_samples, 2 * 16000);
+  capture::TakeReader take(dir);
+  capture::FrameRecord fr;
+  capture::Image img;
+  int64_t decoded = 0;
+  while (take.next_frame(0, fr, img)) ++decoded;
+  EXPECT_GE(decoded, 120);
+}
+
+TEST(Devices, BadDeviceNamesAreClearErrors) {
+  EXPECT_THROW(app::open_devices({"bogus:1"}, "none", {}, {}), std::invalid_argument);
+  EXPECT_THROW(app::open_devices({"virtual:7"}, "none", {}, {{"a"}}), std::invalid_argument);
+  auto d = app::open_devices({"aravis:192.0.2.99"}, "none", {}, {});  // TEST-NET: nobody there
+  try {
+    d.cameras[0]->start();
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open the camera"), std::string::npos) << e.what();
+  }
+  auto m = app::open_devices({"virtual:0"}, "alsa:no_such_pcm", {}, {{"Hello."}});
+  try {
+    m.microphone->start();
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open the capture device"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace speechface
