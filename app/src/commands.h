@@ -19,5 +19,6 @@ void register_start(CLI::App& app);
 void register_record(CLI::App& app);
 void register_inspect(CLI::App& app);
 void register_export(CLI::App& app);
+void register_devices(CLI::App& app);
 
 }  // namespace speechface::app

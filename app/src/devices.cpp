@@ -8,6 +8,7 @@
 #include "capture/alsa_microphone.h"
 #include "capture/aravis_camera.h"
 #include "capture/replay_camera.h"
+#include "capture/v4l2_camera.h"
 #include "vision/virtual_camera.h"
 
 namespace speechface::app {
@@ -77,7 +78,10 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
       }
       d.cameras.push_back(capture::make_aravis_camera(arg, settings));
     } else if (kind == "v4l2") {
-      throw std::invalid_argument("camera '" + spec + "': the v4l2 backend is not built yet");
+      if (arg.empty())
+        throw std::invalid_argument("camera '" + spec +
+                                    "': give the device, e.g. v4l2:/dev/video0");
+      d.cameras.push_back(capture::make_v4l2_camera(arg, settings));
     } else {
       throw std::invalid_argument("camera '" + spec +
                                   "': unknown; use virtual:0|1, aravis:<id>, v4l2:/dev/videoN or "

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   speechface::app::register_record(app);
   speechface::app::register_inspect(app);
   speechface::app::register_export(app);
+  speechface::app::register_devices(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -170,5 +170,58 @@ TEST(Cli, MochaImportGivesACorpus) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
 }
 
+TEST(Cli, RecordInspectAndExportOnTheSimulatedRig) {
+  const auto dir = test::fresh_temp_dir("cli-record");
+  const std::string take = (dir / "take").string();
+  auto r = run_command(
+      sf() + " record --camera virtual:0 --camera virtual:1 --mic virtual --seconds 2 --out " +
+      take + " --sentence 'Too much curiosity can get you into trouble.' --speaker tester");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = run_command(sf() + " inspect " + take + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["cameras"].size(), 2u);
+  EXPECT_EQ(j["cameras"][0]["frames"], 120);
+  EXPECT_EQ(j["cameras"][1]["frames"], 120);
+  EXPECT_EQ(j["cameras"][0]["missing"], 0);
+  EXPECT_EQ(j["pairs"], 120);
+  EXPECT_NEAR(j["audio"]["samples"].get<double>(), 32000.0, 300.0);
+  EXPECT_EQ(j["audio"]["gaps"], 0);
+  EXPECT_EQ(j["status"], "complete");
+  // ffprobe opens the videos.
+  const auto probe = run_command(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+      "-of csv=p=0 " +
+      take + "/cam0.mkv");
+  ASSERT_EQ(probe.exit_code, 0) << probe.out;
+  EXPECT_EQ(std::stoi(probe.out), 120);
+  r = run_command(sf() + " export " + take + " --out " + (dir / "exp").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "exp" / "cam1" / "000119.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "exp" / "audio.wav"));
+  // Bad takes and devices are clear errors.
+  r = run_command(sf() + " inspect " + (dir / "nope").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("not a take directory"), std::string::npos) << r.out;
+  r = run_command(sf() + " record --camera v4l2:/dev/video99 --mic none --seconds 1 --out " +
+                  (dir / "v").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("v4l2:/dev/video99: cannot open"), std::string::npos) << r.out;
+  r = run_command(sf() + " record --camera virtual:0 --mic none --seconds 1 --out " + take);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("already holds files"), std::string::npos) << r.out;
+}
+
+TEST(Cli, DevicesListsTheSimulatedRig) {
+  const auto r = run_command(sf() + " devices --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  bool virtual0 = false, speaker = false;
+  for (const auto& c : j["cameras"]) virtual0 = virtual0 || c["spec"] == "virtual:0";
+  for (const auto& m : j["microphones"]) speaker = speaker || m["spec"] == "virtual";
+  EXPECT_TRUE(virtual0);
+  EXPECT_TRUE(speaker);
+}
+
 }  // namespace
 }  // namespace speechface

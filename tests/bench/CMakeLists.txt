@@ -15,3 +15,4 @@ function(speechface_bench name)
 endfunction()
 
 speechface_bench(bench_audio SOURCES bench_audio.cpp LIBS speechface::audio)
+speechface_bench(bench_capture SOURCES bench_capture.cpp LIBS speechface_app speechface_test_support)
