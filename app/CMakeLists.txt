@@ -7,7 +7,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(speechface_app STATIC
   src/assets.cpp
   src/capture_session.cpp
+  src/cmd_calibrate.cpp
   src/cmd_devices.cpp
+  src/cmd_track.cpp
   src/cmd_export.cpp
   src/cmd_inspect.cpp
   src/cmd_record.cpp

@@ -7,10 +7,12 @@ add_module(vision
     src/head_pose.cpp
     src/image_convert.cpp
     src/lip_parameters.cpp
+    src/marker_init.cpp
     src/marker_set.cpp
     src/marker_tracker.cpp
     src/stereo_calibration.cpp
     src/stereo_geometry.cpp
+    src/take_tracking.cpp
     src/virtual_camera.cpp
     src/virtual_rig.cpp
   PUBLIC

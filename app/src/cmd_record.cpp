@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "devices.h"
 #include "take_report.h"
+#include "vision/marker_init.h"
 
 namespace speechface::app {
 namespace {
@@ -37,6 +38,23 @@ struct RecordArgs {
   std::string pixel_format;
 };
 
+// On the simulated rig the marker positions of the first frame are known: they
+// stand in for the operator's clicks (sim_init.csv), with the rig's exact
+// calibration (sim_calibration.yml), so the take can be tracked headless.
+void write_simulated_init(const std::filesystem::path& dir, const vision::VirtualRig& rig,
+                          const audio::SpeakerTimeline& speaker, bool head_motion) {
+  capture::TakeReader take(dir);
+  if (take.frames().empty()) return;
+  const double t_s = static_cast<double>(take.frames().front().device_t_ns) / 1e9;
+  const vision::RigState state = simulated_state(speaker, t_s, head_motion);
+  vision::MarkerInit init;
+  for (int c = 0; c < 2; ++c) {
+    for (const vision::Vec2& p : rig.marker_pixels(c, state)) init.positions[c].push_back(p);
+  }
+  vision::write_marker_init(dir / "sim_init.csv", rig.markers(), init);
+  rig.calibration().save(dir / "sim_calibration.yml");
+}
+
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -55,6 +73,8 @@ void run_record(const RecordArgs& a) {
                       ? capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"))
                       : std::vector<std::string>{a.sentence};
   Devices devices = open_devices(a.cameras, a.mic, settings, sim);
+  const auto rig = devices.rig;
+  const auto speaker = devices.speaker;
   CaptureSession session(std::move(devices.cameras), std::move(devices.microphone));
   session.start();
   // Record once every stream flows in step, as an operator starts on a running preview.
@@ -71,7 +91,7 @@ void run_record(const RecordArgs& a) {
   info.speaker = a.speaker;
   info.sentence = a.sentence;
   info.repetition = a.repetition;
-  info.calibration_file = a.calib;
+  info.calibration_file = a.calib.empty() && rig ? "sim_calibration.yml" : a.calib;
   info.start_time_utc = utc_now();
   info.video_codec = a.codec;
   const auto slots =
@@ -97,6 +117,7 @@ void run_record(const RecordArgs& a) {
   session.stop();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  if (rig && a.cameras.size() == 2) write_simulated_init(a.out, *rig, *speaker, sim.head_motion);
   std::printf("take %s: %s\n", a.out.c_str(), status.c_str());
   print_take_summary(stdout, capture::TakeReader(a.out).summarize());
   if (!stop_reason.empty()) throw std::runtime_error("the take stopped early: " + stop_reason);

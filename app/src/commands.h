@@ -20,5 +20,7 @@ void register_record(CLI::App& app);
 void register_inspect(CLI::App& app);
 void register_export(CLI::App& app);
 void register_devices(CLI::App& app);
+void register_track(CLI::App& app);
+void register_calibrate(CLI::App& app);
 
 }  // namespace speechface::app

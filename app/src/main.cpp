@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   speechface::app::register_inspect(app);
   speechface::app::register_export(app);
   speechface::app::register_devices(app);
+  speechface::app::register_calibrate(app);
+  speechface::app::register_track(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -112,4 +112,27 @@ void write_takes_csv(const std::filesystem::path& dir, const std::vector<CorpusT
   if (!out) throw std::runtime_error((dir / "takes.csv").string() + ": writing failed");
 }
 
+void add_take_to_corpus(const std::filesystem::path& dir, const CorpusTake& take,
+                        const std::filesystem::path& wav) {
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(wav, dir / (take.id + ".wav"),
+                             std::filesystem::copy_options::overwrite_existing);
+  std::vector<CorpusTake> takes;
+  if (std::filesystem::exists(dir / "takes.csv")) {
+    const capture::CsvTable t = capture::read_csv(dir / "takes.csv");
+    const int c_t = t.require_column("take"), c_s = t.require_column("sentence"),
+              c_r = t.require_column("repetition");
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      if (t.rows[r][static_cast<size_t>(c_t)] == take.id) continue;
+      takes.push_back({t.rows[r][static_cast<size_t>(c_t)],
+                       t.rows[r][static_cast<size_t>(c_s)],
+                       static_cast<int>(t.integer(r, c_r)),
+                       {},
+                       {}});
+    }
+  }
+  takes.push_back(take);
+  write_takes_csv(dir, takes);
+}
+
 }  // namespace speechface::audio

@@ -16,3 +16,4 @@ endfunction()
 
 speechface_bench(bench_audio SOURCES bench_audio.cpp LIBS speechface::audio)
 speechface_bench(bench_capture SOURCES bench_capture.cpp LIBS speechface_app speechface_test_support)
+speechface_bench(bench_vision SOURCES bench_vision.cpp LIBS speechface::vision speechface_test_support)

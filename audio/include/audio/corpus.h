@@ -58,4 +58,9 @@ std::vector<TakeData> load_corpus(const Corpus& corpus, const FeatureOptions& op
 // Writes takes.csv for a corpus directory (the take files are written by the caller).
 void write_takes_csv(const std::filesystem::path& dir, const std::vector<CorpusTake>& takes);
 
+// Adds a take to a corpus (creating it): copies `wav` to <id>.wav and adds or
+// replaces the take's row in takes.csv. <id>.csv is the caller's.
+void add_take_to_corpus(const std::filesystem::path& dir, const CorpusTake& take,
+                        const std::filesystem::path& wav);
+
 }  // namespace speechface::audio

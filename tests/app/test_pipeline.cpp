@@ -1,0 +1,90 @@
+// Record → track → corpus on the simulated rig, against the simulated
+// speaker's known lips.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "assets.h"
+#include "audio/corpus.h"
+#include "audio/model.h"
+#include "capture/csv.h"
+#include "capture_session.h"
+#include "devices.h"
+#include "test_paths.h"
+#include "vision/marker_init.h"
+#include "vision/take_tracking.h"
+
+namespace speechface {
+namespace {
+
+TEST(Pipeline, RecordedSimulatedTakesBecomeACorpusWithTheSpeakersLips) {
+  const auto root = test::fresh_temp_dir("pipeline");
+  app::SimulationOptions sim;
+  sim.sentences = {"Pizzerias are convenient for a quick lunch."};
+  app::Devices d = app::open_devices({"virtual:0", "virtual:1"}, "virtual", {}, sim);
+  const auto rig = d.rig;
+  const auto speaker = d.speaker;
+  app::CaptureSession session(std::move(d.cameras), std::move(d.microphone));
+  session.start();
+  ASSERT_TRUE(session.wait_until_streaming(30, 10));
+  capture::TakeInfo info;
+  info.sentence = sim.sentences[0];
+  info.repetition = 1;
+  session.start_recording(root / "take", info, 240);
+  while (session.status().recorded_slots < 240)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(session.stop_recording(), "complete");
+  session.stop();
+
+  capture::TakeReader take(root / "take");
+  // The first frame's truth stands in for the operator's clicks.
+  const auto t0 = static_cast<double>(take.frames().front().device_t_ns) / 1e9;
+  vision::MarkerInit init;
+  const vision::RigState s0 = app::simulated_state(*speaker, t0, true);
+  for (int c = 0; c < 2; ++c) {
+    for (const auto& p : rig->marker_pixels(c, s0)) init.positions[c].push_back(p);
+  }
+  const vision::TakeTrackingSummary s =
+      vision::track_take(take, rig->markers(), rig->calibration(), init, {}, root / "corpus", "t1");
+  EXPECT_EQ(s.frames, 240u);
+  EXPECT_EQ(s.frames_with_lips, 240u);
+  EXPECT_TRUE(s.lost.empty()) << s.lost.front();
+  audio::add_take_to_corpus(root / "corpus", {"t1", info.sentence, 1, {}, {}},
+                            root / "take" / "audio.wav");
+
+  // Measured v1..v4 against the speaker's lips at each frame's time, both
+  // relative to their mean over the first 30 frames (the neutral face).
+  const capture::CsvTable traj = capture::read_csv(root / "corpus" / "t1.csv");
+  std::vector<double> device_t;
+  for (const auto& f : take.frames()) {
+    if (f.camera == 0) device_t.push_back(static_cast<double>(f.device_t_ns) / 1e9);
+  }
+  ASSERT_EQ(traj.rows.size(), device_t.size());
+  vision::LipParameters truth_neutral{};
+  for (size_t k = 0; k < 30; ++k) {
+    const auto l = speaker->lips_at(device_t[k]);
+    for (size_t p = 0; p < 4; ++p) truth_neutral[p] += l[p] / 30.0;
+  }
+  double worst = 0;
+  double range = 0;
+  for (size_t k = 0; k < traj.rows.size(); ++k) {
+    const auto l = speaker->lips_at(device_t[k]);
+    for (size_t p = 0; p < 4; ++p) {
+      worst = std::max(
+          worst, std::abs(traj.number(k, static_cast<int>(p + 1)) - (l[p] - truth_neutral[p])));
+      range = std::max(range, std::abs(l[p] - truth_neutral[p]));
+    }
+  }
+  EXPECT_GT(range, 3.0) << "the speaker's lips should move several mm";
+  EXPECT_LT(worst, 0.5) << "worst v1..v4 error through record, track and reconstruction, mm";
+
+  // The corpus holds the take and loads: audio and trajectory agree in length.
+  const auto corpus = audio::open_corpus(root / "corpus");
+  ASSERT_EQ(corpus.takes.size(), 1u);
+  const auto takes = audio::load_corpus(corpus, audio::FeatureOptions{});
+  EXPECT_NEAR(static_cast<double>(takes[0].features.rows), 240.0, 2.0);
+}
+
+}  // namespace
+}  // namespace speechface

@@ -1,0 +1,102 @@
+// Vision target (issue 4): tracking 27 markers in two 648×484 views and
+// triangulating them, per frame, against the 16.7 ms frame budget (target:
+// under 3 ms on one core). Baseline in the same process: turning the two
+// frames into grey images, the least any tracker does per frame.
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+
+#include "bench_ratio.h"
+#include "test_paths.h"
+#include "vision/face_reconstruction.h"
+#include "vision/marker_tracker.h"
+#include "vision/virtual_rig.h"
+
+namespace speechface::vision {
+namespace {
+
+struct Scene {
+  VirtualRig rig{MarkerSet::load(test::assets_dir() / "markers/mpeg4_27.csv")};
+  std::vector<capture::Image> frames[2];
+  std::vector<Vec2> start[2];
+  Scene() {
+    for (int k = 0; k < 60; ++k) {
+      RigState s;
+      s.t_s = k / 60.0;
+      s.lips_mm = {3 * std::sin(k * 0.2), 6 + 6 * std::sin(k * 0.15), 3,
+                   4 + 4 * std::sin(k * 0.15)};
+      for (int c = 0; c < 2; ++c) {
+        frames[c].push_back(rig.render(c, s, static_cast<uint64_t>(k)));
+        if (k == 0) start[c] = rig.marker_pixels(c, s);
+      }
+    }
+  }
+};
+
+Scene& scene() {
+  static Scene s;
+  return s;
+}
+
+void BM_TrackAndTriangulate27Markers(benchmark::State& state) {
+  Scene& s = scene();
+  MarkerTracker t[2] = {MarkerTracker(27), MarkerTracker(27)};
+  for (int c = 0; c < 2; ++c)
+    for (size_t i = 0; i < 27; ++i) t[c].place(i, s.start[c][i], s.frames[c][0]);
+  FaceReconstructor recon(s.rig.markers(), s.rig.calibration());
+  size_t k = 1;
+  for (auto _ : state) {
+    if (k == s.frames[0].size()) {  // loop the clip from its start
+      k = 1;
+      for (int c = 0; c < 2; ++c)
+        for (size_t i = 0; i < 27; ++i) t[c].place(i, s.start[c][i], s.frames[c][0]);
+    }
+    t[0].track(s.frames[0][k]);
+    t[1].track(s.frames[1][k]);
+    ReconstructedFrame f = recon.add(t[0].observations(), t[1].observations());
+    benchmark::DoNotOptimize(f.markers_in_cam.data());
+    ++k;
+  }
+  state.counters["budget_share_of_16.7ms"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 0.0166667,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TrackAndTriangulate27Markers)->Unit(benchmark::kMillisecond);
+
+void BM_Baseline_TwoFramesToGrey(benchmark::State& state) {
+  Scene& s = scene();
+  std::vector<uint8_t> grey(648 * 484);
+  size_t k = 0;
+  for (auto _ : state) {
+    for (int c = 0; c < 2; ++c) {
+      const capture::Image& img = s.frames[c][k % s.frames[c].size()];
+      for (size_t i = 0; i < grey.size(); ++i) {
+        const uint8_t* p = img.pixels.data() + 3 * i;
+        grey[i] = static_cast<uint8_t>((77 * p[0] + 150 * p[1] + 29 * p[2]) >> 8);
+      }
+      benchmark::DoNotOptimize(grey.data());
+    }
+    ++k;
+  }
+}
+BENCHMARK(BM_Baseline_TwoFramesToGrey)->Unit(benchmark::kMillisecond);
+
+void BM_RenderVirtualFrame(benchmark::State& state) {
+  Scene& s = scene();
+  uint64_t k = 0;
+  for (auto _ : state) {
+    RigState st;
+    st.t_s = static_cast<double>(k) / 60;
+    benchmark::DoNotOptimize(s.rig.render(0, st, k++).pixels.data());
+  }
+}
+BENCHMARK(BM_RenderVirtualFrame)->Unit(benchmark::kMillisecond);
+
+const bool kRatios = [] {
+  bench::report_ratio("track+triangulate / two frames to grey", "BM_TrackAndTriangulate27Markers",
+                      "BM_Baseline_TwoFramesToGrey", "tracking under 3 ms a frame pair");
+  return true;
+}();
+
+}  // namespace
+}  // namespace speechface::vision
