@@ -53,6 +53,7 @@ set(SPEECHFACE_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
 add_subdirectory(capture)
 add_subdirectory(audio)
 add_subdirectory(vision)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(SPEECHFACE_BUILD_TESTS OR SPEECHFACE_BUILD_BENCH)

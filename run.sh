@@ -23,7 +23,7 @@ packages=(
   libespeak-ng-dev espeak-ng
   libaravis-dev libusb-1.0-0-dev aravis-tools-cli libv4l-dev libasound2-dev alsa-utils
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev ffmpeg
-  libglfw3-dev libepoxy-dev libglm-dev libimgui-dev libgl1-mesa-dri
+  libglfw3-dev libepoxy-dev libglm-dev libimgui-dev libgl1-mesa-dri libassimp-dev libstb-dev
   xvfb xauth xdotool imagemagick iproute2
 )
 

@@ -22,6 +22,8 @@ add_library(speechface_app STATIC
   src/corpus_evaluation.cpp
   src/cmd_features.cpp
   src/cmd_predict.cpp
+  src/cmd_render.cpp
+  src/face_setup.cpp
   src/cmd_train.cpp
   src/evaluation_report.cpp
   src/model_options.cpp
@@ -29,7 +31,7 @@ add_library(speechface_app STATIC
 target_include_directories(speechface_app PUBLIC src)
 target_include_directories(speechface_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(speechface_app PUBLIC
-  speechface::audio speechface::vision speechface::capture nlohmann_json::nlohmann_json
+  speechface::audio speechface::vision speechface::capture speechface::render nlohmann_json::nlohmann_json
   PRIVATE ${OpenCV_LIBS})
 target_compile_definitions(speechface_app PRIVATE SPEECHFACE_ASSETS_DIR="${SPEECHFACE_ASSETS_DIR}")
 speechface_warnings(speechface_app)

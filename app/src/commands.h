@@ -22,5 +22,6 @@ void register_export(CLI::App& app);
 void register_devices(CLI::App& app);
 void register_track(CLI::App& app);
 void register_calibrate(CLI::App& app);
+void register_render(CLI::App& app);
 
 }  // namespace speechface::app
