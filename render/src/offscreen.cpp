@@ -1,5 +1,6 @@
 #include "render/offscreen.h"
 
+#define GLFW_INCLUDE_NONE  // epoxy provides the GL declarations
 #include <GLFW/glfw3.h>
 #include <epoxy/gl.h>
 #include <stb/stb_image_write.h>
