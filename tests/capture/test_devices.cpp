@@ -134,7 +134,7 @@ TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
     EXPECT_EQ(static_cast<int64_t>(last - first + 1), n) << "camera " << c;
     EXPECT_EQ(s.cameras[static_cast<size_t>(c)].missing, 0);
     // ...and with the slots the fake camera itself skipped, the take holds 600 ± 1 frames.
-    const int64_t skipped = source_skipped_slots(take.frames(), c, 60.0);
+    const int64_t skipped = source_skipped_slots(take.frames(), c, 60.0).slots;
     EXPECT_NEAR(static_cast<double>(n + skipped), 600.0, 1.0)
         << "camera " << c << ": " << n << " frames, " << skipped << " skipped by the source";
     RecordProperty("camera" + std::to_string(c) + "_frames", std::to_string(n));
@@ -158,7 +158,12 @@ TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
   ASSERT_FALSE(take.audio_chunks().empty());
   const auto offset = static_cast<size_t>(take.audio_chunks().front().first_sample);
   ASSERT_LE(offset + wav.size(), input.size());
-  EXPECT_NEAR(static_cast<double>(wav.size()), 160000.0, 400.0);
+  // Every sample of every slot's span, and the spans cover the slots' time.
+  int64_t spans = 0;
+  for (const auto& slot : take.slots()) spans += slot.audio_count;
+  EXPECT_EQ(static_cast<int64_t>(wav.size()), spans);
+  const double covered_s = static_cast<double>(take.slots().back().t_ns - take.slots().front().t_ns) / 1e9 + 1.0 / 60;
+  EXPECT_NEAR(static_cast<double>(wav.size()), covered_s * 16000, 2 * 267.0);
   EXPECT_TRUE(
       std::equal(wav.begin(), wav.end(), input.begin() + static_cast<std::ptrdiff_t>(offset)));
   EXPECT_EQ(s.audio_gaps, 0);
