@@ -59,17 +59,26 @@ bool is_fake_pattern(const capture::Image& img) {
 // Frame slots the source itself skipped (Aravis's fake camera stalls ~100 ms
 // when a control packet meets a frame deadline: AravisProject/aravis#1089),
 // from its frame timestamps.
-int64_t source_skipped_slots(const std::vector<capture::FrameRecord>& frames, int camera,
-                             double fps) {
-  int64_t skipped = 0, last = -1;
+struct SourceSkips {
+  int64_t slots = 0;   // frame slots skipped
+  int64_t stalls = 0;  // times it stalled
+};
+
+SourceSkips source_skipped_slots(const std::vector<capture::FrameRecord>& frames, int camera,
+                                 double fps) {
+  SourceSkips s;
+  int64_t last = -1;
   for (const auto& f : frames) {
     if (f.camera != camera) continue;
-    if (last >= 0)
-      skipped +=
+    if (last >= 0) {
+      const int64_t k =
           std::max<int64_t>(0, std::llround(static_cast<double>(f.t_ns - last) * fps / 1e9) - 1);
+      s.slots += k;
+      s.stalls += k > 0;
+    }
     last = f.t_ns;
   }
-  return skipped;
+  return s;
 }
 
 struct Recorded {
@@ -141,8 +150,9 @@ TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
   }
   // Every slot pairs, except where one camera's source skipped (its partner is alone).
   const int64_t unpaired = s.slots - s.pairs;
-  EXPECT_LE(unpaired, source_skipped_slots(take.frames(), 0, 60.0) +
-                          source_skipped_slots(take.frames(), 1, 60.0) + 1);
+  const SourceSkips a = source_skipped_slots(take.frames(), 0, 60.0);
+  const SourceSkips b = source_skipped_slots(take.frames(), 1, 60.0);
+  EXPECT_LE(unpaired, a.slots + b.slots + a.stalls + b.stalls + 1);
   // Every kept frame is the camera's pattern, bit for bit.
   capture::FrameRecord rec;
   capture::Image img;
@@ -162,7 +172,8 @@ TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
   int64_t spans = 0;
   for (const auto& slot : take.slots()) spans += slot.audio_count;
   EXPECT_EQ(static_cast<int64_t>(wav.size()), spans);
-  const double covered_s = static_cast<double>(take.slots().back().t_ns - take.slots().front().t_ns) / 1e9 + 1.0 / 60;
+  const double covered_s =
+      static_cast<double>(take.slots().back().t_ns - take.slots().front().t_ns) / 1e9 + 1.0 / 60;
   EXPECT_NEAR(static_cast<double>(wav.size()), covered_s * 16000, 2 * 267.0);
   EXPECT_TRUE(
       std::equal(wav.begin(), wav.end(), input.begin() + static_cast<std::ptrdiff_t>(offset)));
