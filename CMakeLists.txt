@@ -54,6 +54,7 @@ add_subdirectory(capture)
 add_subdirectory(audio)
 add_subdirectory(vision)
 add_subdirectory(render)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(SPEECHFACE_BUILD_TESTS OR SPEECHFACE_BUILD_BENCH)

@@ -26,6 +26,7 @@ add_module(audio
     src/simulated_microphone.cpp
     src/simulated_speaker.cpp
     src/smoothing.cpp
+    src/streaming_lip_sync.cpp
     src/sound_file.cpp
     src/speech_synth.cpp
     src/trajectory.cpp

@@ -106,7 +106,11 @@ int64_t FeatureExtractor::history_samples() const {
 }
 
 int64_t FeatureExtractor::lookahead_samples() const {
-  return static_cast<int64_t>(scratch_->pitch.window_samples() / 2);
+  // The pitch window is centred on the block: it reaches half a window past the
+  // centre, i.e. half a window less half the (shortest) block past its end.
+  const auto half_window = static_cast<int64_t>(scratch_->pitch.window_samples() / 2);
+  const int64_t shortest_block = grid_.sample_rate_hz() / grid_.blocks_per_s();
+  return std::max<int64_t>(0, half_window - shortest_block / 2);
 }
 
 void FeatureExtractor::compute_block(const SignalView& signal, int64_t k, float* out,

@@ -11,4 +11,5 @@ speechface_test(audio_tests
     test_model_file.cpp
     test_pitch.cpp
     test_predictor.cpp
+    test_streaming.cpp
   LIBS speechface::audio speechface_synthetic_corpus)

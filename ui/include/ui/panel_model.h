@@ -1,0 +1,146 @@
+// What the operator panel shows and what it can ask for. The panel reads one
+// PanelSnapshot per frame (made by the application from its workers) and
+// returns PanelCommands; it never computes anything itself.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace speechface::ui {
+
+struct DeviceLine {
+  std::string id;
+  bool running = false;
+  std::string error;
+  double fps = 0;
+  uint64_t frames = 0, incomplete = 0, dropped = 0, resent = 0, missing_packets = 0;
+};
+
+struct MarkerView {
+  float x = 0, y = 0;  // image pixels
+  float confidence = 0;
+  int state = 0;  // 0 unplaced, 1 tracking, 2 lost
+};
+
+struct CameraImage {
+  int width = 0, height = 0;
+  const uint8_t* rgb = nullptr;  // valid during the frame; nullptr when there is no picture
+  uint64_t version = 0;          // changes when the picture does
+  std::vector<MarkerView> markers;
+};
+
+struct TakeLine {
+  std::string id, sentence, status, dir;
+  int repetition = 0;
+  int64_t frames[2] = {0, 0};
+  int64_t missing = 0;
+  int64_t audio_gaps = 0;
+  bool tracked = false;
+};
+
+struct ScoreLine {
+  std::string name;
+  double eps = 0, rho = 0;
+};
+
+struct PanelSnapshot {
+  bool simulated = false;
+  // Devices
+  std::vector<DeviceLine> cameras;
+  DeviceLine microphone;
+  double audio_level_db = -120;
+  double drift_ppm = 0;
+  // Cameras and markers
+  CameraImage views[2];
+  std::vector<std::string> marker_names;  // "8.3 left lip corner"
+  int next_marker = 0;                    // the one the panel asks for
+  int next_camera = 0;
+  bool markers_ready = false;             // every marker placed in both views
+  std::array<double, 4> measured_lips{};  // v1..v4 from the markers, minus neutral
+  bool measured_valid = false;
+  // Recording
+  std::string speaker;
+  std::vector<std::string> script;
+  std::vector<std::pair<int, int>> schedule;  // (sentence, repetition) in the order to record
+  int schedule_position = 0;
+  std::string prompt;
+  bool recording = false;
+  double recording_s = 0;
+  std::string recording_error;
+  bool neutral_captured = false;
+  std::vector<TakeLine> takes;
+  // Calibration
+  int chessboard_pairs = 0;
+  std::string calibration_summary;
+  // Model
+  std::string job;  // the background job running now, or ""
+  std::string job_log;
+  std::vector<ScoreLine> scores;  // Table 2
+  double mean_rho = 0;
+  std::vector<float> plot_true[4], plot_pred[4];
+  std::string model_summary;
+  // Live lip-sync
+  bool live = false;
+  bool causal = false;
+  std::vector<float> history[4];  // predicted v1..v4, newest last
+  std::array<double, 4> lips{};   // what the face shows now
+  double latency_ms = 0, latency_p95_ms = 0;
+  double lookahead_ms = 0;
+  bool audio_out = false;
+  std::string audio_out_status;
+  // Face
+  unsigned face_texture = 0;  // an OpenGL texture with the rendered face
+  int face_width = 0, face_height = 0;
+  float face_yaw = 0, face_pitch = 0, face_distance = 560;
+  // Status line
+  std::string message;
+  double ui_fps = 0;
+};
+
+// Commands the panel sends back.
+struct PlaceMarker {
+  int camera;
+  int marker;
+  float x, y;
+};
+struct PlaceAllFromSimulation {};
+struct ClearMarkers {};
+struct CaptureNeutral {};
+struct StartRecording {};
+struct StopRecording {};
+struct SetSpeaker {
+  std::string name;
+};
+struct SkipPrompt {
+  int delta;
+};
+struct CaptureChessboardPair {};
+struct RunCalibration {};
+struct UseSimulatedCalibration {};
+struct TrackTakes {};
+struct TrainModel {};
+struct EvaluateModel {};
+struct UseDemoModel {};
+struct SetLive {
+  bool on;
+};
+struct SetCausal {
+  bool on;
+};
+struct SetAudioOut {
+  bool on;
+};
+struct OrbitFace {
+  float yaw, pitch, distance;
+};
+
+using PanelCommand =
+    std::variant<PlaceMarker, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral, StartRecording,
+                 StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
+                 UseSimulatedCalibration, TrackTakes, TrainModel, EvaluateModel, UseDemoModel,
+                 SetLive, SetCausal, SetAudioOut, OrbitFace>;
+
+}  // namespace speechface::ui

@@ -1,0 +1,81 @@
+#include "ui/operator_panel.h"
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include "panels.h"
+
+namespace speechface::ui {
+
+struct OperatorPanel::Impl {
+  detail::CameraViewState views[2];
+};
+
+OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
+
+OperatorPanel::~OperatorPanel() {
+  for (auto& v : impl_->views) {
+    if (v.texture) glDeleteTextures(1, &v.texture);
+  }
+}
+
+ScreenRect OperatorPanel::view_rect(int c) const {
+  return impl_->views[c].rect;
+}
+float OperatorPanel::view_scale(int c) const {
+  return impl_->views[c].scale;
+}
+
+void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const float left_w = 430, right_w = std::max(360.0f, size.x * 0.32f);
+  const float mid_w = size.x - left_w - right_w;
+  const ImGuiWindowFlags fixed =
+      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+
+  ImGui::SetNextWindowPos({0, 0});
+  ImGui::SetNextWindowSize({left_w, size.y});
+  if (ImGui::Begin("Session", nullptr, fixed)) {
+    ImGui::TextColored({0.6f, 0.8f, 1.0f, 1.0f}, "speechface%s",
+                       s.simulated ? "  (simulated rig)" : "");
+    ImGui::Text("%s", s.message.c_str());
+    ImGui::Separator();
+    if (ImGui::BeginTabBar("tabs")) {
+      if (ImGui::BeginTabItem("Devices")) {
+        detail::draw_devices(s);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Recording")) {
+        detail::draw_recording(s, out);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Calibration")) {
+        detail::draw_calibration(s, out);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Model")) {
+        detail::draw_model(s, out);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
+  }
+  ImGui::End();
+
+  ImGui::SetNextWindowPos({left_w, 0});
+  ImGui::SetNextWindowSize({mid_w, size.y * 0.62f});
+  if (ImGui::Begin("Cameras", nullptr, fixed)) detail::draw_cameras(s, impl_->views, out);
+  ImGui::End();
+
+  ImGui::SetNextWindowPos({left_w, size.y * 0.62f});
+  ImGui::SetNextWindowSize({mid_w, size.y * 0.38f});
+  if (ImGui::Begin("Live lip-sync", nullptr, fixed)) detail::draw_live(s, out);
+  ImGui::End();
+
+  ImGui::SetNextWindowPos({left_w + mid_w, 0});
+  ImGui::SetNextWindowSize({right_w, size.y});
+  if (ImGui::Begin("Face", nullptr, fixed)) detail::draw_face(s, out);
+  ImGui::End();
+}
+
+}  // namespace speechface::ui

@@ -1,0 +1,179 @@
+// The two camera views: live pictures, markers with labels and confidence,
+// placement by click (the panel asks for each marker in turn, in both views),
+// drag to correct, a lost marker placed again with one click.
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "panels.h"
+
+namespace speechface::ui::detail {
+namespace {
+
+void upload(CameraViewState& v, const CameraImage& img) {
+  if (!img.rgb || img.version == v.uploaded_version) return;
+  if (!v.texture) {
+    glGenTextures(1, &v.texture);
+    glBindTexture(GL_TEXTURE_2D, v.texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  }
+  glBindTexture(GL_TEXTURE_2D, v.texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  if (v.tex_w != img.width || v.tex_h != img.height) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, img.width, img.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 img.rgb);
+    v.tex_w = img.width;
+    v.tex_h = img.height;
+  } else {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, GL_RGB, GL_UNSIGNED_BYTE,
+                    img.rgb);
+  }
+  v.uploaded_version = img.version;
+}
+
+void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
+          std::vector<PanelCommand>& out) {
+  const CameraImage& img = s.views[c];
+  upload(v, img);
+  ImGui::BeginGroup();
+  ImGui::Text("camera %d%s", c, c == 0 ? " (left)" : " (right)");
+  if (!v.texture || img.width == 0) {
+    ImGui::Dummy({width, width * 0.75f});
+    ImGui::EndGroup();
+    return;
+  }
+  v.scale = width / static_cast<float>(img.width);
+  const ImVec2 size{width, static_cast<float>(img.height) * v.scale};
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  v.rect = {origin.x, origin.y, size.x, size.y};
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)), size);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 mouse = ImGui::GetMousePos();
+  const float mx = (mouse.x - origin.x) / v.scale, my = (mouse.y - origin.y) / v.scale;
+  // Markers.
+  int near = -1;
+  float near_d = 8.0f / v.scale;
+  for (size_t m = 0; m < img.markers.size(); ++m) {
+    const MarkerView& mk = img.markers[m];
+    if (mk.state == 0) continue;
+    const ImVec2 p{origin.x + mk.x * v.scale, origin.y + mk.y * v.scale};
+    const ImU32 col = mk.state == 2 ? IM_COL32(255, 60, 60, 255) : IM_COL32(80, 255, 120, 220);
+    dl->AddCircle(p, mk.state == 2 ? 7.0f : 4.5f, col, 12, mk.state == 2 ? 2.5f : 1.5f);
+    if (m < s.marker_names.size()) {
+      char label[48];
+      std::snprintf(label, sizeof label, "%s %.2f",
+                    s.marker_names[m].substr(0, s.marker_names[m].find(' ')).c_str(),
+                    mk.confidence);
+      dl->AddText({p.x + 5, p.y - 6}, col, label);
+    }
+    const float d = std::hypot(mk.x - mx, mk.y - my);
+    if (d < near_d) near_d = d, near = static_cast<int>(m);
+  }
+  // The marker the panel asks for next, in this view.
+  const bool asking = !s.markers_ready && s.next_camera == c &&
+                      s.next_marker < static_cast<int>(s.marker_names.size());
+  if (asking)
+    dl->AddRect(origin, {origin.x + size.x, origin.y + size.y}, IM_COL32(255, 220, 80, 255), 0, 0,
+                2.5f);
+  if (ImGui::IsItemHovered()) {
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      if (near >= 0) {
+        v.dragging = near;  // correct a placed (or lost) marker
+      } else if (asking) {
+        out.push_back(PlaceMarker{c, s.next_marker, mx, my});
+      }
+    }
+    if (v.dragging >= 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
+      dl->AddCircle(mouse, 6, IM_COL32(255, 220, 80, 255), 12, 2);
+    }
+  }
+  if (v.dragging >= 0 && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    out.push_back(PlaceMarker{c, v.dragging, mx, my});
+    v.dragging = -1;
+  }
+  ImGui::EndGroup();
+}
+
+}  // namespace
+
+void draw_cameras(const PanelSnapshot& s, CameraViewState views[2],
+                  std::vector<PanelCommand>& out) {
+  if (!s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size())) {
+    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view",
+                       s.marker_names[static_cast<size_t>(s.next_marker)].c_str(),
+                       s.next_camera == 0 ? "left" : "right");
+  } else if (s.markers_ready) {
+    ImGui::TextColored({0.5f, 1, 0.5f, 1},
+                       "All markers placed. Drag one to correct it; a red one is lost: click it to "
+                       "place it again.");
+  }
+  if (s.simulated) {
+    if (ImGui::SmallButton("Place all from the simulated rig"))
+      out.push_back(PlaceAllFromSimulation{});
+    ImGui::SameLine();
+  }
+  if (ImGui::SmallButton("Clear markers")) out.push_back(ClearMarkers{});
+  if (s.measured_valid) {
+    ImGui::SameLine();
+    ImGui::Text("measured v1 %.1f  v2 %.1f  v3 %.1f  v4 %.1f mm", s.measured_lips[0],
+                s.measured_lips[1], s.measured_lips[2], s.measured_lips[3]);
+  }
+  const float w = (ImGui::GetContentRegionAvail().x - 10) / 2;
+  view(0, s, views[0], w, out);
+  ImGui::SameLine();
+  view(1, s, views[1], w, out);
+}
+
+void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  bool live = s.live, causal = s.causal, audio = s.audio_out;
+  if (ImGui::Checkbox("live lip-sync", &live)) out.push_back(SetLive{live});
+  ImGui::SameLine();
+  if (ImGui::Checkbox("causal (no look-ahead)", &causal)) out.push_back(SetCausal{causal});
+  ImGui::SameLine();
+  if (ImGui::Checkbox("play the audio, delayed to match", &audio))
+    out.push_back(SetAudioOut{audio});
+  ImGui::Text("latency %.0f ms (95%% %.0f ms), look-ahead %.0f ms   %s", s.latency_ms,
+              s.latency_p95_ms, s.lookahead_ms, s.audio_out_status.c_str());
+  static const char* names[4] = {"v1 width", "v2 opening", "v3 jaw", "v4 lower lip"};
+  const float h = (ImGui::GetContentRegionAvail().y - 8) / 4 - 4;
+  for (int p = 0; p < 4; ++p) {
+    char overlay[48];
+    std::snprintf(overlay, sizeof overlay, "%s %+.1f mm", names[p], s.lips[static_cast<size_t>(p)]);
+    ImGui::PlotLines(names[p] + 3, s.history[p].data(), static_cast<int>(s.history[p].size()), 0,
+                     overlay, -8, 16, {ImGui::GetContentRegionAvail().x, std::max(20.0f, h)});
+  }
+}
+
+void draw_face(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  float yaw = s.face_yaw, pitch = s.face_pitch, distance = s.face_distance;
+  if (s.face_texture) {
+    const float w = ImGui::GetContentRegionAvail().x;
+    const float h =
+        w * static_cast<float>(s.face_height) / static_cast<float>(std::max(1, s.face_width));
+    // The texture was rendered upside down for OpenGL: flip it with the UVs.
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(s.face_texture)), {w, h},
+                 {0, 1}, {1, 0});
+    if (ImGui::IsItemHovered()) {
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        const ImVec2 d = ImGui::GetIO().MouseDelta;
+        yaw -= d.x * 0.4f;
+        pitch = std::clamp(pitch + d.y * 0.3f, -60.0f, 60.0f);
+      }
+      const float wheel = ImGui::GetIO().MouseWheel;
+      if (wheel != 0) distance = std::clamp(distance * (1 - 0.1f * wheel), 250.0f, 1500.0f);
+    }
+  }
+  ImGui::SliderFloat("turn", &yaw, -180, 180, "%.0f°");
+  ImGui::SliderFloat("tilt", &pitch, -60, 60, "%.0f°");
+  ImGui::SliderFloat("zoom", &distance, 250, 1500, "%.0f mm");
+  if (yaw != s.face_yaw || pitch != s.face_pitch || distance != s.face_distance) {
+    out.push_back(OrbitFace{yaw, pitch, distance});
+  }
+  ImGui::TextDisabled("drag to turn, wheel to zoom   %.0f fps", s.ui_fps);
+}
+
+}  // namespace speechface::ui::detail

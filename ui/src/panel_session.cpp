@@ -1,0 +1,186 @@
+// The session tabs: devices, recording, calibration, model.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cstdio>
+
+#include "panels.h"
+
+namespace speechface::ui::detail {
+namespace {
+
+void device_row(const DeviceLine& d, bool camera) {
+  const ImVec4 ok{0.4f, 0.9f, 0.4f, 1}, bad{1.0f, 0.4f, 0.3f, 1};
+  ImGui::TextColored(d.running ? ok : bad, "%s %s", d.running ? "●" : "○", d.id.c_str());
+  if (camera) {
+    ImGui::Text("   %.1f fps   %llu frames   %llu incomplete   %llu dropped", d.fps,
+                static_cast<unsigned long long>(d.frames),
+                static_cast<unsigned long long>(d.incomplete),
+                static_cast<unsigned long long>(d.dropped));
+    if (d.missing_packets || d.resent) {
+      ImGui::Text("   packets: %llu missing, %llu resent",
+                  static_cast<unsigned long long>(d.missing_packets),
+                  static_cast<unsigned long long>(d.resent));
+    }
+  } else {
+    ImGui::Text("   %llu samples   %llu xruns", static_cast<unsigned long long>(d.frames),
+                static_cast<unsigned long long>(d.dropped));
+  }
+  if (!d.error.empty()) ImGui::TextColored(bad, "   %s", d.error.c_str());
+}
+
+}  // namespace
+
+void draw_devices(const PanelSnapshot& s) {
+  ImGui::Text("Cameras");
+  for (const auto& c : s.cameras) device_row(c, true);
+  ImGui::Spacing();
+  ImGui::Text("Microphone");
+  device_row(s.microphone, false);
+  // Level meter: -60..0 dBFS.
+  const float level = static_cast<float>(std::clamp((s.audio_level_db + 60.0) / 60.0, 0.0, 1.0));
+  char label[32];
+  std::snprintf(label, sizeof label, "%.0f dBFS", s.audio_level_db);
+  ImGui::ProgressBar(level, {-1, 0}, label);
+  ImGui::Text("audio clock drift %.1f ppm", s.drift_ppm);
+}
+
+void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  static char speaker[64] = "";
+  if (speaker[0] == 0 && !s.speaker.empty())
+    std::snprintf(speaker, sizeof speaker, "%s", s.speaker.c_str());
+  if (ImGui::InputText("speaker", speaker, sizeof speaker, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    out.push_back(SetSpeaker{speaker});
+  }
+  ImGui::Separator();
+  // The prompt, large, for the speaker.
+  ImGui::TextDisabled("Say:");
+  ImGui::PushTextWrapPos(0);
+  ImGui::SetWindowFontScale(1.8f);
+  ImGui::TextColored({1, 1, 0.7f, 1}, "%s", s.prompt.c_str());
+  ImGui::SetWindowFontScale(1.0f);
+  ImGui::PopTextWrapPos();
+  if (!s.schedule.empty()) {
+    ImGui::Text("take %d of %zu (sentence %d, repetition %d)", s.schedule_position + 1,
+                s.schedule.size(),
+                s.schedule[static_cast<size_t>(std::min<int>(
+                               s.schedule_position, static_cast<int>(s.schedule.size()) - 1))]
+                        .first +
+                    1,
+                s.schedule[static_cast<size_t>(std::min<int>(
+                               s.schedule_position, static_cast<int>(s.schedule.size()) - 1))]
+                    .second);
+  }
+  if (ImGui::Button(s.neutral_captured ? "Neutral face: captured (again)" : "Capture neutral face"))
+    out.push_back(CaptureNeutral{});
+  if (s.recording) {
+    if (ImGui::Button("Stop", {120, 36})) out.push_back(StopRecording{});
+    ImGui::SameLine();
+    ImGui::TextColored({1, 0.3f, 0.3f, 1}, "● REC %.1f s", s.recording_s);
+  } else {
+    if (ImGui::Button("Record", {120, 36})) out.push_back(StartRecording{});
+    ImGui::SameLine();
+    if (ImGui::Button("<")) out.push_back(SkipPrompt{-1});
+    ImGui::SameLine();
+    if (ImGui::Button(">")) out.push_back(SkipPrompt{1});
+  }
+  if (!s.recording_error.empty())
+    ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%s", s.recording_error.c_str());
+  ImGui::Separator();
+  ImGui::Text("Takes (%zu)", s.takes.size());
+  if (ImGui::BeginTable("takes", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY, {0, 260})) {
+    ImGui::TableSetupColumn("take");
+    ImGui::TableSetupColumn("status");
+    ImGui::TableSetupColumn("frames");
+    ImGui::TableSetupColumn("gaps");
+    ImGui::TableHeadersRow();
+    for (const auto& t : s.takes) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%s%s", t.id.c_str(), t.tracked ? " ✓" : "");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s (repetition %d)", t.sentence.c_str(), t.repetition);
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", t.status.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%lld / %lld", static_cast<long long>(t.frames[0]),
+                  static_cast<long long>(t.frames[1]));
+      ImGui::TableNextColumn();
+      ImGui::Text("%lld miss, %lld audio", static_cast<long long>(t.missing),
+                  static_cast<long long>(t.audio_gaps));
+    }
+    ImGui::EndTable();
+  }
+}
+
+void draw_calibration(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  ImGui::TextWrapped(
+      "Hold a 9x6 chessboard in view of both cameras and capture pairs from different angles, "
+      "then run the calibration.");
+  if (ImGui::Button("Capture pair")) out.push_back(CaptureChessboardPair{});
+  ImGui::SameLine();
+  ImGui::Text("%d pairs", s.chessboard_pairs);
+  if (ImGui::Button("Calibrate")) out.push_back(RunCalibration{});
+  if (s.simulated) {
+    ImGui::SameLine();
+    if (ImGui::Button("Use the simulated rig's cameras")) out.push_back(UseSimulatedCalibration{});
+  }
+  ImGui::TextWrapped("%s", s.calibration_summary.c_str());
+}
+
+void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  ImGui::TextWrapped("%s", s.model_summary.c_str());
+  const bool busy = !s.job.empty();
+  ImGui::BeginDisabled(busy);
+  if (ImGui::Button("Track takes")) out.push_back(TrackTakes{});
+  ImGui::SameLine();
+  if (ImGui::Button("Train")) out.push_back(TrainModel{});
+  ImGui::SameLine();
+  if (ImGui::Button("Evaluate")) out.push_back(EvaluateModel{});
+  if (ImGui::Button("Use the built-in demo model")) out.push_back(UseDemoModel{});
+  ImGui::EndDisabled();
+  if (busy) ImGui::TextColored({1, 0.85f, 0.4f, 1}, "working: %s", s.job.c_str());
+  if (!s.job_log.empty()) ImGui::TextWrapped("%s", s.job_log.c_str());
+  if (!s.scores.empty()) {
+    ImGui::Separator();
+    ImGui::Text("Held-out repetitions (Table 2)");
+    if (ImGui::BeginTable("scores", 3, ImGuiTableFlags_Borders)) {
+      ImGui::TableSetupColumn("parameter");
+      ImGui::TableSetupColumn("eps");
+      ImGui::TableSetupColumn("rho");
+      ImGui::TableHeadersRow();
+      for (const auto& l : s.scores) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::Text("%s", l.name.c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("%.4f", l.eps);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.4f", l.rho);
+      }
+      ImGui::EndTable();
+    }
+    for (int p = 0; p < 4; ++p) {
+      if (s.plot_true[p].empty()) continue;
+      // One scale for both curves.
+      float lo = s.plot_true[p][0], hi = lo;
+      for (float v : s.plot_true[p]) lo = std::min(lo, v), hi = std::max(hi, v);
+      for (float v : s.plot_pred[p]) lo = std::min(lo, v), hi = std::max(hi, v);
+      char label[16];
+      std::snprintf(label, sizeof label, "v%d", p + 1);
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      ImGui::PlotLines(label, s.plot_true[p].data(), static_cast<int>(s.plot_true[p].size()), 0,
+                       nullptr, lo, hi, {320, 55});
+      ImGui::SetCursorScreenPos(at);
+      ImGui::PushStyleColor(ImGuiCol_FrameBg, 0);
+      ImGui::PushStyleColor(ImGuiCol_PlotLines, ImVec4(0.35f, 0.6f, 1, 1));
+      ImGui::PlotLines("##pred", s.plot_pred[p].data(), static_cast<int>(s.plot_pred[p].size()), 0,
+                       nullptr, lo, hi, {320, 55});
+      ImGui::PopStyleColor(2);
+    }
+    ImGui::TextDisabled("white: tracked   blue: predicted (first held-out take)");
+  }
+}
+
+}  // namespace speechface::ui::detail

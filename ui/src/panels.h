@@ -1,0 +1,27 @@
+// The panels of the operator panel, each a function drawing from the snapshot.
+#pragma once
+
+#include <vector>
+
+#include "ui/operator_panel.h"
+
+namespace speechface::ui::detail {
+
+struct CameraViewState {
+  unsigned texture = 0;
+  uint64_t uploaded_version = UINT64_MAX;
+  int tex_w = 0, tex_h = 0;
+  ScreenRect rect;
+  float scale = 1;
+  int dragging = -1;  // marker being dragged
+};
+
+void draw_devices(const PanelSnapshot& s);
+void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+void draw_calibration(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], std::vector<PanelCommand>& out);
+void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+void draw_face(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+
+}  // namespace speechface::ui::detail
