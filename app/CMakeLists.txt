@@ -1,6 +1,9 @@
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 # Everything but main(): the commands, the live pipeline and its wiring, as a
 # library the tests link too.
@@ -21,9 +24,15 @@ add_library(speechface_app STATIC
   src/cmd_start.cpp
   src/corpus_evaluation.cpp
   src/cmd_features.cpp
+  src/cmd_panel.cpp
   src/cmd_predict.cpp
   src/cmd_render.cpp
   src/face_setup.cpp
+  src/live_session.cpp
+  src/live_session_jobs.cpp
+  src/live_session_panel.cpp
+  src/model_building.cpp
+  src/panel_app.cpp
   src/cmd_train.cpp
   src/evaluation_report.cpp
   src/model_options.cpp
@@ -31,8 +40,8 @@ add_library(speechface_app STATIC
 target_include_directories(speechface_app PUBLIC src)
 target_include_directories(speechface_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(speechface_app PUBLIC
-  speechface::audio speechface::vision speechface::capture speechface::render nlohmann_json::nlohmann_json
-  PRIVATE ${OpenCV_LIBS})
+  speechface::audio speechface::vision speechface::capture speechface::render speechface::ui nlohmann_json::nlohmann_json
+  PRIVATE ${OpenCV_LIBS} PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EPOXY)
 target_compile_definitions(speechface_app PRIVATE SPEECHFACE_ASSETS_DIR="${SPEECHFACE_ASSETS_DIR}")
 speechface_warnings(speechface_app)
 

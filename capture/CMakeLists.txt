@@ -10,6 +10,7 @@ find_package(ZLIB REQUIRED)
 add_module(capture
   SOURCES
     src/alsa_microphone.cpp
+    src/alsa_playback.cpp
     src/aravis_camera.cpp
     src/audio_clock.cpp
     src/av_ring.cpp

@@ -15,6 +15,7 @@ add_module(render
     src/lip_faps.cpp
     src/mpeg4.cpp
     src/offscreen.cpp
+    src/texture_target.cpp
   PUBLIC
     glm::glm
   PRIVATE

@@ -7,6 +7,7 @@ add_module(vision
     src/head_pose.cpp
     src/image_convert.cpp
     src/lip_parameters.cpp
+    src/live_face_tracker.cpp
     src/marker_init.cpp
     src/marker_set.cpp
     src/marker_tracker.cpp

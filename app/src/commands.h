@@ -23,5 +23,6 @@ void register_devices(CLI::App& app);
 void register_track(CLI::App& app);
 void register_calibrate(CLI::App& app);
 void register_render(CLI::App& app);
+void register_panel(CLI::App& app);
 
 }  // namespace speechface::app

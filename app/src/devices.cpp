@@ -33,6 +33,8 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
                      const capture::CameraSettings& settings, const SimulationOptions& sim) {
   Devices d;
   auto epoch = std::make_shared<std::atomic<int64_t>>(0);  // the simulated devices' shared clock
+  d.sim_epoch = epoch;
+  d.sim_head_motion = sim.head_motion;
   auto need_speaker = [&] {
     if (!d.speaker) {
       if (sim.sentences.empty())

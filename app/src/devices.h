@@ -10,6 +10,7 @@
 // face's lips move with the speech.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ struct Devices {
   // Set when virtual devices are in use.
   std::shared_ptr<const audio::SpeakerTimeline> speaker;
   std::shared_ptr<const vision::VirtualRig> rig;
+  std::shared_ptr<std::atomic<int64_t>> sim_epoch;  // the simulated devices' clock origin
+  bool sim_head_motion = false;
 };
 
 // Throws naming the device spec that cannot be opened and what is accepted.

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   speechface::app::register_calibrate(app);
   speechface::app::register_track(app);
   speechface::app::register_render(app);
+  speechface::app::register_panel(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

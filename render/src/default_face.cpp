@@ -151,7 +151,7 @@ struct Builder {
 
 }  // namespace
 
-FaceModel make_default_face() {
+FaceModel make_default_face(float detail) {
   FaceModel m;
   m.name = "speechface default head";
   Builder b{m};
@@ -159,7 +159,9 @@ FaceModel make_default_face() {
   // that meets the lip line is doubled inside the mouth: the upper lip's edge
   // and the lower lip's edge.
   // Azimuths dense over the face (±80°), sparse behind; elevations uniform.
-  const int front_slices = 104, back_slices = 32, stacks = 110;
+  detail = std::clamp(detail, 0.3f, 3.0f);
+  const int front_slices = static_cast<int>(104 * detail),
+            back_slices = static_cast<int>(32 * detail), stacks = static_cast<int>(110 * detail);
   const int slices = front_slices + back_slices;
   std::vector<float> thetas;
   const float front_half = glm::radians(80.0f);

@@ -27,8 +27,17 @@ float OperatorPanel::view_scale(int c) const {
 }
 
 void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  // R starts and stops a take (when no text field has the keyboard). ImGui 1.86
+  // indexes keys by the backend's codes: GLFW's for letters are their ASCII.
+  if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('R', false)) {
+    if (s.recording) {
+      out.push_back(StopRecording{});
+    } else if (s.job.empty()) {
+      out.push_back(StartRecording{});
+    }
+  }
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  const float left_w = 430, right_w = std::max(360.0f, size.x * 0.32f);
+  const float left_w = 430, right_w = std::max(340.0f, size.x * 0.27f);
   const float mid_w = size.x - left_w - right_w;
   const ImGuiWindowFlags fixed =
       ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;

@@ -73,6 +73,21 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
     const float d = std::hypot(mk.x - mx, mk.y - my);
     if (d < near_d) near_d = d, near = static_cast<int>(m);
   }
+  // Labels: the feature point, and the confidence of the marker under the mouse.
+  for (size_t m = 0; m < img.markers.size() && m < s.marker_names.size(); ++m) {
+    const MarkerView& mk = img.markers[m];
+    if (mk.state == 0) continue;
+    const ImVec2 p{origin.x + mk.x * v.scale, origin.y + mk.y * v.scale};
+    const std::string fdp = s.marker_names[m].substr(0, s.marker_names[m].find(' '));
+    dl->AddText({p.x + 4, p.y - 13},
+                mk.state == 2 ? IM_COL32(255, 90, 90, 255) : IM_COL32(200, 255, 210, 170),
+                fdp.c_str());
+  }
+  if (near >= 0 && ImGui::IsItemHovered()) {
+    const MarkerView& mk = img.markers[static_cast<size_t>(near)];
+    ImGui::SetTooltip("%s\nconfidence %.2f%s", s.marker_names[static_cast<size_t>(near)].c_str(),
+                      mk.confidence, mk.state == 2 ? "\nLOST: click to place it again" : "");
+  }
   // The marker the panel asks for next, in this view.
   const bool asking = !s.markers_ready && s.next_camera == c &&
                       s.next_marker < static_cast<int>(s.marker_names.size());
@@ -81,8 +96,10 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
                 2.5f);
   if (ImGui::IsItemHovered()) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      if (near >= 0) {
-        v.dragging = near;  // correct a placed (or lost) marker
+      if (near >= 0 && img.markers[static_cast<size_t>(near)].state == 2) {
+        out.push_back(PlaceMarker{c, near, mx, my});  // a lost marker: placed again with one click
+      } else if (near >= 0) {
+        v.dragging = near;  // drag to correct
       } else if (asking) {
         out.push_back(PlaceMarker{c, s.next_marker, mx, my});
       }
@@ -167,8 +184,8 @@ void draw_face(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
       if (wheel != 0) distance = std::clamp(distance * (1 - 0.1f * wheel), 250.0f, 1500.0f);
     }
   }
-  ImGui::SliderFloat("turn", &yaw, -180, 180, "%.0f°");
-  ImGui::SliderFloat("tilt", &pitch, -60, 60, "%.0f°");
+  ImGui::SliderFloat("turn", &yaw, -180, 180, "%.0f deg");
+  ImGui::SliderFloat("tilt", &pitch, -60, 60, "%.0f deg");
   ImGui::SliderFloat("zoom", &distance, 250, 1500, "%.0f mm");
   if (yaw != s.face_yaw || pitch != s.face_pitch || distance != s.face_distance) {
     out.push_back(OrbitFace{yaw, pitch, distance});

@@ -12,7 +12,7 @@ namespace {
 
 void device_row(const DeviceLine& d, bool camera) {
   const ImVec4 ok{0.4f, 0.9f, 0.4f, 1}, bad{1.0f, 0.4f, 0.3f, 1};
-  ImGui::TextColored(d.running ? ok : bad, "%s %s", d.running ? "●" : "○", d.id.c_str());
+  ImGui::TextColored(d.running ? ok : bad, "%s %s", d.running ? "[on] " : "[off]", d.id.c_str());
   if (camera) {
     ImGui::Text("   %.1f fps   %llu frames   %llu incomplete   %llu dropped", d.fps,
                 static_cast<unsigned long long>(d.frames),
@@ -77,7 +77,7 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   if (s.recording) {
     if (ImGui::Button("Stop", {120, 36})) out.push_back(StopRecording{});
     ImGui::SameLine();
-    ImGui::TextColored({1, 0.3f, 0.3f, 1}, "● REC %.1f s", s.recording_s);
+    ImGui::TextColored({1, 0.3f, 0.3f, 1}, "REC %.1f s", s.recording_s);
   } else {
     if (ImGui::Button("Record", {120, 36})) out.push_back(StartRecording{});
     ImGui::SameLine();
@@ -98,7 +98,7 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
     for (const auto& t : s.takes) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::Text("%s%s", t.id.c_str(), t.tracked ? " ✓" : "");
+      ImGui::Text("%s%s", t.id.c_str(), t.tracked ? " (tracked)" : "");
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s (repetition %d)", t.sentence.c_str(), t.repetition);
       ImGui::TableNextColumn();

@@ -180,7 +180,7 @@ capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t fr
   const auto P = [&](size_t i) { return px(ip[i]); };
 
   // Reused per thread: a frame is a few MB of floats.
-  thread_local cv::Mat img, mask, noise, bgr8;
+  thread_local cv::Mat img, mask, bgr8;
   img.create(H, W, CV_32FC3);
   img.setTo(cv::Scalar(52, 58, 64));  // background, BGR
   // Head outline, filled with skin shaded darker towards its rim.
@@ -244,10 +244,26 @@ capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t fr
   img *= gain;
   if (options_.blur_sigma_px > 0)
     cv::GaussianBlur(img, img, cv::Size(0, 0), options_.blur_sigma_px);
-  noise.create(H, W, CV_32FC3);
-  cv::RNG rng(0x9E3779B97F4A7C15ULL ^ (frame_index * 2 + static_cast<uint64_t>(camera)));
-  rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sd);
-  img += noise;
+  // Sensor noise: a bank of Gaussian noise made once, read at a per-frame
+  // offset (the same frame index always gets the same noise).
+  static const cv::Mat bank = [] {
+    cv::Mat b(1440, 1920, CV_32FC3);
+    cv::RNG rng(0x9E3779B97F4A7C15ULL);
+    rng.fill(b, cv::RNG::NORMAL, 0.0, 1.0);
+    return b;
+  }();
+  const uint64_t h = (frame_index * 2 + static_cast<uint64_t>(camera)) * 0x9E3779B97F4A7C15ULL;
+  if (bank.cols > W && bank.rows > H) {
+    const int ox = static_cast<int>((h >> 17) % static_cast<uint64_t>(bank.cols - W));
+    const int oy = static_cast<int>((h >> 41) % static_cast<uint64_t>(bank.rows - H));
+    cv::scaleAdd(bank(cv::Rect(ox, oy, W, H)), options_.noise_sd, img, img);
+  } else {  // frames larger than the bank: fresh noise
+    thread_local cv::Mat noise;
+    noise.create(H, W, CV_32FC3);
+    cv::RNG rng(h);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sd);
+    img += noise;
+  }
   img.convertTo(bgr8, CV_8UC3);
   capture::Image out(W, H,
                      options_.colour ? capture::PixelFormat::kRgb8 : capture::PixelFormat::kMono8);

@@ -63,7 +63,9 @@ struct FaceModel {
   void compute_fapu();
 };
 
-FaceModel make_default_face();
+// `detail` scales the mesh density (1: ~18 k vertices for offline rendering;
+// the live panel uses less on software OpenGL).
+FaceModel make_default_face(float detail = 1.0f);
 
 // An external mesh and a map file: CSV `fdp,vertex` (a vertex index) or
 // `fdp,face,b0,b1,b2` (a point on a triangle by barycentric weights). Regions

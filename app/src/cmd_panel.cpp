@@ -1,0 +1,79 @@
+// speechface panel [devices]   the operator panel
+// speechface demo --frames N --screenshot F.png   the panel, headless, for N frames
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "assets.h"
+#include "commands.h"
+#include "panel_app.h"
+
+namespace speechface::app {
+namespace {
+
+void add_device_options(CLI::App* c, PanelAppOptions& o) {
+  c->add_option("--camera", o.live.cameras,
+                "Cameras (default: the simulated rig, virtual:0 virtual:1)")
+      ->expected(1, 2);
+  c->add_option("--mic", o.live.microphone, "Microphone: virtual, alsa:<pcm> or none")
+      ->capture_default_str();
+  c->add_option("--session", o.live.session_dir,
+                "Where takes, corpus and models go (default ~/speechface-session)");
+  c->add_option("--speaker", o.live.speaker, "Speaker's name")->capture_default_str();
+  c->add_flag("--pace-mic", o.live.pace_microphone,
+              "Keep real time for an ALSA device that runs faster");
+  c->add_option("--state", o.state_file, "Write the panel's state as JSON here, twice a second");
+  c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));
+}
+
+std::filesystem::path default_session() {
+  const char* home = std::getenv("HOME");
+  return std::filesystem::path(home ? home : "/tmp") / "speechface-session";
+}
+
+}  // namespace
+
+void register_panel(CLI::App& app) {
+  auto o = std::make_shared<PanelAppOptions>();
+  CLI::App* c = app.add_subcommand("panel",
+                                   "The operator panel: devices, cameras and markers, recording, "
+                                   "calibration, model, live lip-sync, face.\n"
+                                   "Example: speechface panel --camera aravis:192.168.1.20 "
+                                   "--camera aravis:192.168.1.21 --mic alsa:default");
+  add_device_options(c, *o);
+  c->add_flag(
+      "--no-sim-markers", [o](int64_t) { o->live.place_markers_from_simulation = false; },
+      "On the simulated rig, leave the markers for the operator to click");
+  c->callback([o] {
+    if (o->live.session_dir.empty()) o->live.session_dir = default_session();
+    o->height = o->width * 9 / 16;
+    if (const int r = run_panel(*o)) std::exit(r);
+  });
+
+  auto d = std::make_shared<PanelAppOptions>();
+  CLI::App* demo =
+      app.add_subcommand("demo",
+                         "The panel on the simulated rig for a number of frames, then a screenshot "
+                         "(headless: under xvfb-run).\n"
+                         "Example: speechface demo --frames 300 --screenshot panel.png");
+  add_device_options(demo, *d);
+  demo->add_option("--frames", d->frames, "Frames to run")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  demo->add_option("--screenshot", d->screenshot, "PNG of the last frame");
+  demo->add_flag(
+      "--no-sim-markers", [d](int64_t) { d->live.place_markers_from_simulation = false; },
+      "Leave the markers for clicking");
+  demo->callback([d] {
+    if (d->frames <= 0) d->frames = 300;
+    if (d->live.session_dir.empty())
+      d->live.session_dir = std::filesystem::temp_directory_path() / "speechface-demo-session";
+    d->height = d->width * 9 / 16;
+    d->wait_for_model = true;
+    if (const int r = run_panel(*d)) std::exit(r);
+  });
+}
+
+}  // namespace speechface::app

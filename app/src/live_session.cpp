@@ -1,0 +1,347 @@
+#include "live_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
+
+#include "assets.h"
+#include "capture/alsa_playback.h"
+#include "capture/sentence_script.h"
+#include "model_building.h"
+
+namespace speechface::app {
+
+using namespace std::chrono_literals;
+
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+void to_rgb(const capture::Image& img, std::vector<uint8_t>& rgb) {
+  rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
+  if (img.format == capture::PixelFormat::kRgb8) {
+    std::copy(img.pixels.begin(), img.pixels.end(), rgb.begin());
+  } else {
+    for (size_t i = 0; i < img.pixels.size(); ++i)
+      rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = img.pixels[i];
+  }
+}
+
+}  // namespace
+
+LiveSession::LiveSession(const LiveOptions& options)
+    : options_(options), markers_(vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv"))) {
+  std::filesystem::create_directories(options_.session_dir);
+  script_ = capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"));
+  // §4: the sentences repeated five times, in a new random order each time.
+  std::mt19937 rng(7);
+  for (int r = 1; r <= 5; ++r) {
+    std::vector<int> order(script_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int i : order) schedule_.emplace_back(i, r);
+  }
+  speaker_ = options_.speaker;
+  SimulationOptions sim;
+  sim.sentences = script_;
+  sim.pace_microphone = options_.pace_microphone;
+  capture::CameraSettings settings;
+  devices_ = open_devices(options_.cameras, options_.microphone, settings, sim);
+  const auto shared_devices = devices_.rig;  // keep the rig and speaker alive with us
+  capture_ =
+      std::make_unique<CaptureSession>(std::move(devices_.cameras), std::move(devices_.microphone));
+  capture_->start();
+  if (devices_.rig) {
+    calibration_ = devices_.rig->calibration();
+    calibration_summary_ = "the simulated rig's own cameras (exact)";
+  } else if (std::filesystem::exists(options_.session_dir / "calibration.yml")) {
+    calibration_ = vision::StereoCalibration::load(options_.session_dir / "calibration.yml");
+    calibration_summary_ = "loaded " + (options_.session_dir / "calibration.yml").string();
+  } else {
+    calibration_ = vision::VirtualRig(markers_).calibration();
+    calibration_summary_ = "not calibrated: 3D and v1..v4 are only indicative until you calibrate";
+  }
+  tracker_ = std::make_unique<vision::LiveFaceTracker>(markers_, calibration_);
+  message_ = devices_.rig ? "The simulated rig: two virtual cameras and the simulated speaker."
+                          : "Devices started.";
+  refresh_takes();
+  vision_thread_ = std::thread([this] { vision_loop(); });
+  audio_thread_ = std::thread([this] { audio_loop(); });
+  job_thread_ = std::thread([this] { job_loop(); });
+  playback_thread_ = std::thread([this] { playback_loop(); });
+  if (devices_.rig && options_.place_markers_from_simulation) handle(ui::PlaceAllFromSimulation{});
+  if (devices_.rig) post_job("building the demo model", [this] { make_demo_model(); });
+}
+
+LiveSession::~LiveSession() {
+  running_ = false;
+  jobs_cv_.notify_all();
+  for (auto* t : {&vision_thread_, &audio_thread_, &job_thread_, &playback_thread_}) {
+    if (t->joinable()) t->join();
+  }
+  try {
+    if (capture_->status().recording) capture_->stop_recording();
+  } catch (...) {
+  }
+  capture_->stop();
+}
+
+void LiveSession::log(const std::string& line) {
+  std::lock_guard lock(mutex_);
+  job_log_ = line;
+}
+
+void LiveSession::post_job(const std::string& name, std::function<void()> job) {
+  {
+    std::lock_guard lock(mutex_);
+    jobs_.emplace_back(name, std::move(job));
+  }
+  jobs_cv_.notify_one();
+}
+
+void LiveSession::job_loop() {
+  while (running_) {
+    std::pair<std::string, std::function<void()>> job;
+    {
+      std::unique_lock lock(mutex_);
+      jobs_cv_.wait_for(lock, 100ms, [&] { return !jobs_.empty() || !running_; });
+      if (jobs_.empty()) continue;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+      job_ = job.first;
+    }
+    try {
+      job.second();
+    } catch (const std::exception& e) {
+      log(job.first + " failed: " + e.what());
+    }
+    std::lock_guard lock(mutex_);
+    job_.clear();
+  }
+}
+
+void LiveSession::vision_loop() {
+  capture::AvSlot slot = capture_->slot_prototype();
+  int64_t last = -1;
+  while (running_) {
+    if (!capture_->ring().read_latest(slot) || slot.index == last) {
+      std::this_thread::sleep_for(2ms);
+      continue;
+    }
+    last = slot.index;
+    std::deque<ui::PanelCommand> commands;
+    {
+      std::lock_guard lock(mutex_);
+      commands.swap(vision_commands_);
+      if (pending_calibration_) {
+        tracker_->set_calibration(*pending_calibration_);
+        pending_calibration_.reset();
+      }
+    }
+    for (const auto& command : commands) {
+      std::visit(
+          Overloaded{
+              [&](const ui::PlaceMarker& p) {
+                if (p.camera >= 0 && p.camera < 2 && slot.has_frame[p.camera]) {
+                  try {
+                    tracker_->place(p.camera, p.marker, {p.x, p.y}, slot.frames[p.camera].image);
+                  } catch (const std::exception& e) {
+                    std::lock_guard lock(mutex_);
+                    message_ = e.what();
+                  }
+                }
+              },
+              [&](const ui::PlaceAllFromSimulation& p) {
+                if (!devices_.rig) return;
+                if (!slot.has_frame[0] || !slot.has_frame[1]) {  // try again on a full pair
+                  std::lock_guard lock(mutex_);
+                  vision_commands_.push_back(p);
+                  return;
+                }
+                const double t = static_cast<double>(slot.frames[0].info.device_t_ns) / 1e9;
+                const vision::RigState st =
+                    simulated_state(*devices_.speaker, t, devices_.sim_head_motion);
+                for (int c = 0; c < 2; ++c) {
+                  const auto px = devices_.rig->marker_pixels(c, st);
+                  for (size_t m = 0; m < px.size(); ++m)
+                    tracker_->place(c, static_cast<int>(m), px[m], slot.frames[c].image);
+                }
+              },
+              [&](const ui::ClearMarkers&) { tracker_->clear(); },
+              [&](const ui::CaptureNeutral&) { tracker_->capture_neutral(); }, [&](const auto&) {}},
+          command);
+    }
+    tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
+                    slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+    std::lock_guard lock(mutex_);
+    for (int c = 0; c < 2; ++c) {
+      if (!slot.has_frame[c]) continue;
+      to_rgb(slot.frames[c].image, rgb_[c]);
+      img_w_[c] = slot.frames[c].image.width;
+      img_h_[c] = slot.frames[c].image.height;
+      ++img_version_[c];
+      latest_[c] = slot.frames[c].image;
+      observations_[c] = tracker_->observations(c);
+    }
+    measured_ = tracker_->lips();
+  }
+}
+
+void LiveSession::audio_loop() {
+  capture::AvRing::Reader reader{capture_->ring().written(), 0};
+  capture::AvSlot slot = capture_->slot_prototype();
+  std::unique_ptr<audio::StreamingLipSync> stream;
+  const audio::Predictor* in_use = nullptr;
+  int64_t stream_first = -1;
+  std::vector<audio::LivePrediction> preds;
+  const int rate = capture_->microphone_description().sample_rate_hz;
+  int param_col[4] = {-1, -1, -1, -1};
+  while (running_) {
+    if (!capture_->ring().read(reader, slot)) {
+      std::this_thread::sleep_for(1ms);
+      continue;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      const auto& want = causal_ ? causal_model_ : paper_model_;
+      if (!live_ || !want) {
+        stream.reset();
+        in_use = nullptr;
+      } else if (want.get() != in_use || reset_stream_) {
+        stream = std::make_unique<audio::StreamingLipSync>(want);
+        in_use = want.get();
+        stream_first = -1;
+        reset_stream_ = false;
+        const auto& names = want->model().param_names;
+        for (int p = 0; p < 4; ++p) {
+          param_col[p] = -1;
+          for (size_t c = 0; c < names.size(); ++c) {
+            if (names[c] == "v" + std::to_string(p + 1)) param_col[p] = static_cast<int>(c);
+          }
+        }
+      }
+      if (audio_out_) {
+        playback_.insert(playback_.end(), slot.audio.begin(), slot.audio.end());
+        if (playback_.size() > 16000 * 2)
+          playback_.erase(playback_.begin(), playback_.end() - 16000);
+      }
+    }
+    if (!stream || slot.audio.empty()) continue;
+    if (stream_first < 0) stream_first = slot.audio_first;
+    preds.clear();
+    stream->push(slot.audio.data(), slot.audio.size(), preds);
+    if (preds.empty()) continue;
+    std::lock_guard lock(mutex_);
+    for (const auto& p : preds) {
+      for (int k = 0; k < 4; ++k) {
+        lips_[static_cast<size_t>(k)] =
+            param_col[k] >= 0 ? p.params[static_cast<size_t>(param_col[k])] : 0.0;
+        history_[k].push_back(static_cast<float>(lips_[static_cast<size_t>(k)]));
+        if (history_[k].size() > 300) history_[k].erase(history_[k].begin());
+      }
+      // When the block's last sound was made: its place on this slot's timeline.
+      const double offset_s =
+          static_cast<double>(p.block_end_sample + stream_first - slot.audio_first) / rate;
+      lips_audio_ns_ = slot.t_ns + static_cast<int64_t>(offset_s * 1e9);
+    }
+  }
+}
+
+void LiveSession::playback_loop() {
+  std::unique_ptr<capture::AlsaPlayback> out;
+  std::vector<int16_t> chunk;
+  while (running_) {
+    bool want = false;
+    int64_t delay_samples = 0;
+    {
+      std::lock_guard lock(mutex_);
+      want = audio_out_;
+      const auto& m = causal_ ? causal_model_ : paper_model_;
+      if (m) delay_samples = audio::StreamingLipSync(m).latency_samples();
+    }
+    if (!want) {
+      out.reset();
+      std::this_thread::sleep_for(20ms);
+      continue;
+    }
+    if (!out) {
+      try {
+        out = std::make_unique<capture::AlsaPlayback>("default", 16000);
+        // Start behind by the model's look-ahead, so sound and face meet.
+        std::vector<int16_t> silence(static_cast<size_t>(delay_samples), 0);
+        out->write(silence.data(), silence.size());
+        std::lock_guard lock(mutex_);
+        audio_out_status_ =
+            "audio out: delayed " + std::to_string(delay_samples * 1000 / 16000) + " ms";
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mutex_);
+        audio_out_status_ = e.what();
+        audio_out_ = false;
+        continue;
+      }
+    }
+    {
+      std::lock_guard lock(mutex_);
+      chunk.assign(playback_.begin(), playback_.end());
+      playback_.clear();
+    }
+    if (chunk.empty()) {
+      std::this_thread::sleep_for(5ms);
+      continue;
+    }
+    if (!out->write(chunk.data(), chunk.size())) {
+      std::lock_guard lock(mutex_);
+      audio_out_status_ = "audio out stopped";
+      audio_out_ = false;
+    }
+  }
+}
+
+bool LiveSession::wait_for_model(double timeout_s) {
+  std::unique_lock lock(mutex_);
+  return model_ready_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                               [&] { return paper_model_ != nullptr; });
+}
+
+void LiveSession::set_models(std::shared_ptr<const audio::Predictor> paper,
+                             std::shared_ptr<const audio::Predictor> causal,
+                             const std::string& summary) {
+  {
+    std::lock_guard lock(mutex_);
+    paper_model_ = std::move(paper);
+    causal_model_ = std::move(causal);
+    model_summary_ = summary;
+    reset_stream_ = true;
+    if (options_.live_on_start) live_ = true;
+  }
+  model_ready_.notify_all();
+}
+
+std::array<double, 4> LiveSession::face_lips(int64_t* audio_time_ns) {
+  std::lock_guard lock(mutex_);
+  if (live_ && paper_model_) {
+    *audio_time_ns = lips_audio_ns_;
+    return lips_;
+  }
+  *audio_time_ns = 0;
+  return measured_ ? *measured_ : std::array<double, 4>{};
+}
+
+void LiveSession::face_shown(int64_t audio_time_ns, int64_t now_ns) {
+  static thread_local int64_t last = 0;
+  if (audio_time_ns == 0 || audio_time_ns == last) return;
+  last = audio_time_ns;
+  std::lock_guard lock(mutex_);
+  latencies_.push_back(static_cast<double>(now_ns - audio_time_ns) / 1e6);
+  if (latencies_.size() > 240) latencies_.pop_front();
+}
+
+}  // namespace speechface::app

@@ -1,0 +1,129 @@
+// The live application: devices and capture (CaptureSession), a vision worker
+// (tracks the newest frame pair), an audio worker (streaming lip-sync on every
+// slot's audio), a job thread for long work (tracking takes, training,
+// evaluating, calibrating, scripted takes on the simulated rig) and optional
+// delayed audio playback. Owns and joins every thread. The panel thread calls
+// snapshot() each frame and handle() for each command; both are thread-safe.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "audio/streaming_lip_sync.h"
+#include "capture_session.h"
+#include "devices.h"
+#include "ui/panel_model.h"
+#include "vision/live_face_tracker.h"
+
+namespace speechface::app {
+
+struct LiveOptions {
+  std::vector<std::string> cameras{"virtual:0", "virtual:1"};
+  std::string microphone = "virtual";
+  std::filesystem::path session_dir;  // where takes, the corpus and models go
+  std::string speaker = "speaker";
+  bool place_markers_from_simulation = true;  // on the simulated rig, at start
+  bool live_on_start = true;                  // start lip-sync as soon as a model is there
+  bool pace_microphone = false;
+};
+
+class LiveSession {
+ public:
+  explicit LiveSession(const LiveOptions& options);
+  ~LiveSession();
+  LiveSession(const LiveSession&) = delete;
+  LiveSession& operator=(const LiveSession&) = delete;
+
+  void snapshot(ui::PanelSnapshot& s);
+  void handle(const ui::PanelCommand& c);
+  // What the face should show now (the newest prediction, or the tracked lips
+  // when live lip-sync is off), and the capture time of the audio it came from.
+  std::array<double, 4> face_lips(int64_t* audio_time_ns);
+  // The panel drew a frame showing audio of `audio_time_ns` at `now_ns`.
+  void face_shown(int64_t audio_time_ns, int64_t now_ns);
+  // Waits until a lip-sync model is loaded (the demo model is built at start on
+  // the simulated rig); false on timeout.
+  bool wait_for_model(double timeout_s);
+  bool simulated() const { return static_cast<bool>(devices_.rig); }
+
+ private:
+  void vision_loop();
+  void audio_loop();
+  void job_loop();
+  void playback_loop();
+  void post_job(const std::string& name, std::function<void()> job);
+  void log(const std::string& line);
+  void set_models(std::shared_ptr<const audio::Predictor> paper,
+                  std::shared_ptr<const audio::Predictor> causal, const std::string& summary);
+  // Jobs.
+  void make_demo_model();
+  void record_take();
+  void track_takes();
+  void train();
+  void evaluate();
+  void calibrate();
+  void refresh_takes();
+  std::filesystem::path next_take_dir(int sentence, int repetition);
+  void write_take_init(const std::filesystem::path& take);
+
+  LiveOptions options_;
+  Devices devices_;
+  std::unique_ptr<CaptureSession> capture_;
+  vision::MarkerSet markers_;
+  std::atomic<bool> running_{true};
+  std::thread vision_thread_, audio_thread_, job_thread_, playback_thread_;
+
+  mutable std::mutex mutex_;  // guards everything below
+  // vision
+  std::unique_ptr<vision::LiveFaceTracker> tracker_;
+  vision::StereoCalibration calibration_;
+  std::optional<vision::StereoCalibration> pending_calibration_;  // for the vision worker to take
+  std::string calibration_summary_;
+  std::deque<ui::PanelCommand> vision_commands_;
+  std::vector<uint8_t> rgb_[2];     // newest pictures, RGB
+  std::vector<uint8_t> ui_rgb_[2];  // the copy the panel reads
+  int img_w_[2] = {0, 0}, img_h_[2] = {0, 0};
+  uint64_t img_version_[2] = {0, 0};
+  std::vector<vision::MarkerObservation> observations_[2];
+  std::optional<vision::LipParameters> measured_;
+  capture::Image latest_[2];  // for chessboard capture and init files
+  // audio / lip-sync
+  std::shared_ptr<const audio::Predictor> paper_model_, causal_model_;
+  bool live_ = false, causal_ = false, reset_stream_ = true;
+  std::vector<float> history_[4];
+  std::array<double, 4> lips_{};
+  int64_t lips_audio_ns_ = 0;
+  std::string model_summary_;
+  std::deque<double> latencies_;
+  std::condition_variable model_ready_;
+  // playback
+  bool audio_out_ = false;
+  std::string audio_out_status_;
+  std::deque<int16_t> playback_;
+  // recording
+  std::string speaker_;
+  std::vector<std::string> script_;
+  std::vector<std::pair<int, int>> schedule_;
+  int schedule_position_ = 0;
+  bool scripted_recording_ = false;
+  std::chrono::steady_clock::time_point recording_started_;
+  std::vector<ui::TakeLine> takes_;
+  int chessboard_pairs_ = 0;
+  // jobs
+  std::deque<std::pair<std::string, std::function<void()>>> jobs_;
+  std::condition_variable jobs_cv_;
+  std::string job_, job_log_, message_;
+  std::vector<ui::ScoreLine> scores_;
+  std::vector<float> plot_true_[4], plot_pred_[4];
+};
+
+}  // namespace speechface::app

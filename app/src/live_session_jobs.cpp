@@ -1,0 +1,229 @@
+// LiveSession's long jobs, run one at a time on the job thread.
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "assets.h"
+#include "audio/corpus.h"
+#include "audio/evaluation.h"
+#include "live_session.h"
+#include "model_building.h"
+#include "vision/marker_init.h"
+#include "vision/take_tracking.h"
+
+namespace speechface::app {
+
+using namespace std::chrono_literals;
+
+void LiveSession::make_demo_model() {
+  log("making the simulated speaker's corpus (25 takes) and training...");
+  const auto dir = ensure_demo_corpus(cache_dir() / "demo" / "corpus");
+  const LipSyncModels m = train_lip_sync_models(dir, cache_dir() / "demo" / "models");
+  set_models(m.paper, m.causal, "demo " + m.summary);
+  log("the demo model is live: the face follows the simulated speaker");
+}
+
+std::filesystem::path LiveSession::next_take_dir(int sentence, int repetition) {
+  std::string speaker;
+  {
+    std::lock_guard lock(mutex_);
+    speaker = speaker_;
+  }
+  for (char& c : speaker) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  const std::string base =
+      speaker + "_r" + std::to_string(repetition) + "_s" + std::to_string(sentence + 1);
+  auto dir = options_.session_dir / "takes" / base;
+  for (int n = 2; std::filesystem::exists(dir); ++n)
+    dir = options_.session_dir / "takes" / (base + "_" + std::to_string(n));
+  return dir;
+}
+
+// The first frame's marker positions: the operator's live placement, or on the
+// simulated rig the rig's truth.
+void LiveSession::write_take_init(const std::filesystem::path& take) {
+  capture::TakeReader reader(take);
+  if (reader.frames().empty()) return;
+  vision::MarkerInit init;
+  if (devices_.rig) {
+    const double t = static_cast<double>(reader.frames().front().device_t_ns) / 1e9;
+    const vision::RigState s = simulated_state(*devices_.speaker, t, devices_.sim_head_motion);
+    for (int c = 0; c < 2; ++c) {
+      for (const auto& p : devices_.rig->marker_pixels(c, s)) init.positions[c].push_back(p);
+    }
+    vision::write_marker_init(take / "sim_init.csv", markers_, init);
+  }
+}
+
+void LiveSession::record_take() {
+  int sentence = 0, repetition = 0;
+  {
+    std::lock_guard lock(mutex_);
+    std::tie(sentence, repetition) = schedule_[static_cast<size_t>(schedule_position_)];
+    scripted_recording_ = true;
+  }
+  const auto dir = next_take_dir(sentence, repetition);
+  capture::TakeInfo info;
+  info.speaker = options_.speaker;
+  info.sentence = script_[static_cast<size_t>(sentence)];
+  info.repetition = repetition;
+  info.calibration_file = "calibration.yml";
+  int64_t max_slots = -1;
+  if (devices_.rig) {
+    // The simulated speaker says the script in order, each sentence after a
+    // pause: wait for this sentence, with half a second of neutral face before it.
+    const audio::SpeakerTimeline& t = *devices_.speaker;
+    const auto& s = t.sentences()[static_cast<size_t>(sentence)];
+    const int64_t len = t.length_samples();
+    const int64_t epoch = devices_.sim_epoch->load();
+    const int64_t now = (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL;
+    const int64_t lead = 8000, tail = 4800;
+    int64_t start = s.first_sample - lead;
+    while (start < now + 1600) start += len;
+    log("waiting for the speaker to start \"" + info.sentence + "\"");
+    while (running_ && (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL < start)
+      std::this_thread::sleep_for(5ms);
+    max_slots = (lead + static_cast<int64_t>(s.take.audio.size()) + tail) * 60 / 16000;
+  }
+  capture_->start_recording(dir, info, max_slots);
+  {
+    std::lock_guard lock(mutex_);
+    recording_started_ = std::chrono::steady_clock::now();
+    message_ = "recording " + dir.filename().string();
+  }
+  while (running_) {
+    std::this_thread::sleep_for(20ms);
+    const SessionStatus st = capture_->status();
+    std::lock_guard lock(mutex_);
+    if (!scripted_recording_ || !st.recording) break;
+    if (max_slots > 0 && st.recorded_slots >= max_slots) break;
+    if (max_slots < 0 && std::chrono::steady_clock::now() - recording_started_ > 120s) break;
+  }
+  const std::string status = capture_->stop_recording();
+  calibration_.save(dir / "calibration.yml");
+  write_take_init(dir);
+  {
+    std::lock_guard lock(mutex_);
+    scripted_recording_ = false;
+    message_ = dir.filename().string() + ": " + status;
+    if (schedule_position_ + 1 < static_cast<int>(schedule_.size())) ++schedule_position_;
+  }
+  refresh_takes();
+}
+
+void LiveSession::refresh_takes() {
+  std::vector<ui::TakeLine> lines;
+  const auto root = options_.session_dir / "takes";
+  if (std::filesystem::exists(root)) {
+    for (const auto& e : std::filesystem::directory_iterator(root)) {
+      if (!std::filesystem::exists(e.path() / "take.json")) continue;
+      ui::TakeLine l;
+      l.id = e.path().filename().string();
+      l.dir = e.path().string();
+      try {
+        const capture::TakeSummary s = capture::TakeReader(e.path()).summarize();
+        l.sentence = s.info.sentence;
+        l.repetition = s.info.repetition;
+        l.status = s.info.status;
+        for (size_t c = 0; c < s.cameras.size() && c < 2; ++c) {
+          l.frames[c] = s.cameras[c].frames;
+          l.missing += s.cameras[c].missing;
+        }
+        l.audio_gaps = s.audio_gaps;
+      } catch (const std::exception& ex) {
+        l.status = std::string("unreadable: ") + ex.what();
+      }
+      l.tracked = std::filesystem::exists(options_.session_dir / "corpus" / (l.id + ".csv"));
+      lines.push_back(l);
+    }
+  }
+  std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  std::lock_guard lock(mutex_);
+  takes_ = lines;
+}
+
+void LiveSession::track_takes() {
+  refresh_takes();
+  std::vector<ui::TakeLine> todo;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& t : takes_) {
+      if (!t.tracked && t.status == "complete") todo.push_back(t);
+    }
+  }
+  const auto corpus = options_.session_dir / "corpus";
+  int n = 0;
+  for (const auto& t : todo) {
+    log("tracking " + t.id + " (" + std::to_string(++n) + " of " + std::to_string(todo.size()) +
+        ")");
+    capture::TakeReader take(t.dir);
+    const std::filesystem::path dir = t.dir;
+    const auto init_path =
+        std::filesystem::exists(dir / "init.csv") ? dir / "init.csv" : dir / "sim_init.csv";
+    const vision::TakeTrackingSummary s =
+        vision::track_take(take, markers_, vision::StereoCalibration::load(dir / "calibration.yml"),
+                           vision::read_marker_init(init_path, markers_), {}, corpus, t.id);
+    audio::add_take_to_corpus(corpus, {t.id, take.info().sentence, take.info().repetition, {}, {}},
+                              dir / "audio.wav");
+    if (!s.lost.empty()) log(t.id + ": " + s.lost.front());
+  }
+  refresh_takes();
+  log(todo.empty() ? "no new complete takes to track"
+                   : "tracked " + std::to_string(todo.size()) + " takes into " + corpus.string());
+}
+
+void LiveSession::train() {
+  const auto corpus = options_.session_dir / "corpus";
+  if (!std::filesystem::exists(corpus / "takes.csv"))
+    throw std::runtime_error("no corpus yet: record and track takes first");
+  const LipSyncModels m = train_lip_sync_models(corpus, options_.session_dir / "models");
+  set_models(m.paper, m.causal, m.summary);
+  log("trained on the session's takes; the live lip-sync uses the new model");
+}
+
+void LiveSession::evaluate() {
+  std::filesystem::path corpus = options_.session_dir / "corpus";
+  if (!std::filesystem::exists(corpus / "takes.csv")) corpus = cache_dir() / "demo" / "corpus";
+  const auto takes = audio::load_corpus(audio::open_corpus(corpus), audio::FeatureOptions{});
+  const audio::Evaluation ev = audio::cross_validate_by_repetition(takes, audio::ModelSettings{});
+  std::lock_guard lock(mutex_);
+  scores_.clear();
+  for (const auto& p : ev.params) scores_.push_back({p.name, p.eps, p.rho});
+  scores_.push_back({"mean", ev.mean_eps, ev.mean_rho});
+  for (int p = 0; p < 4; ++p) {
+    plot_true_[p].clear();
+    plot_pred_[p].clear();
+    if (ev.takes.empty() || static_cast<size_t>(p) >= ev.param_names.size()) continue;
+    plot_true_[p] = ev.takes.front().truth.column(static_cast<size_t>(p));
+    plot_pred_[p] = ev.takes.front().predicted.column(static_cast<size_t>(p));
+  }
+  job_log_ = "evaluated " + corpus.string() + ": " + std::to_string(ev.frames) +
+             " held-out frames in " + std::to_string(ev.folds) + " folds";
+}
+
+void LiveSession::calibrate() {
+  const auto dir = options_.session_dir / "calibration";
+  std::vector<std::filesystem::path> left, right;
+  if (std::filesystem::exists(dir)) {
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("left", 0) == 0) left.push_back(e.path());
+      if (n.rfind("right", 0) == 0) right.push_back(e.path());
+    }
+  }
+  std::sort(left.begin(), left.end());
+  std::sort(right.begin(), right.end());
+  const vision::ChessboardReport r = vision::calibrate_from_chessboards(left, right, {});
+  r.calibration.save(options_.session_dir / "calibration.yml");
+  char summary[256];
+  std::snprintf(summary, sizeof summary, "%d pairs: RMS %.3f px, epipolar %.3f px (%zu skipped)",
+                r.calibration.pairs_used, r.calibration.rms_px, r.calibration.epipolar_px,
+                r.rejected.size());
+  std::lock_guard lock(mutex_);
+  calibration_ = r.calibration;
+  pending_calibration_ = calibration_;
+  calibration_summary_ = summary;
+}
+
+}  // namespace speechface::app

@@ -1,0 +1,203 @@
+// LiveSession: what the panel sees (snapshot) and what it asks for (handle).
+#include <algorithm>
+#include <cstdio>
+
+#include "live_session.h"
+
+namespace speechface::app {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+ui::DeviceLine line_of(const DeviceStatus& d, bool camera) {
+  ui::DeviceLine l;
+  l.id = d.id;
+  l.running = d.running;
+  l.error = d.error;
+  l.fps = d.fps;
+  if (camera) {
+    l.frames = d.camera.completed;
+    l.incomplete = d.camera.incomplete;
+    l.dropped = d.queue_dropped + d.camera.underruns;
+    l.resent = d.camera.resent_packets;
+    l.missing_packets = d.camera.missing_packets;
+  } else {
+    l.frames = d.microphone.samples;
+    l.dropped = d.microphone.xruns;
+  }
+  return l;
+}
+
+}  // namespace
+
+void LiveSession::snapshot(ui::PanelSnapshot& s) {
+  const SessionStatus st = capture_->status();
+  std::lock_guard lock(mutex_);
+  s.simulated = static_cast<bool>(devices_.rig);
+  s.cameras.clear();
+  for (const auto& c : st.cameras) s.cameras.push_back(line_of(c, true));
+  s.microphone = line_of(st.microphone, false);
+  s.audio_level_db = st.audio_level_db;
+  s.drift_ppm = st.audio_drift_ppm;
+  s.marker_names.clear();
+  for (const auto& m : markers_.markers()) s.marker_names.push_back(m.fdp + " " + m.prompt);
+  for (int c = 0; c < 2; ++c) {
+    ui::CameraImage& v = s.views[c];
+    ui_rgb_[c] = rgb_[c];
+    v.width = img_w_[c];
+    v.height = img_h_[c];
+    v.rgb = ui_rgb_[c].empty() ? nullptr : ui_rgb_[c].data();
+    v.version = img_version_[c];
+    v.markers.clear();
+    for (const auto& o : observations_[c]) {
+      v.markers.push_back({static_cast<float>(o.px.x), static_cast<float>(o.px.y),
+                           static_cast<float>(o.confidence),
+                           o.state == vision::MarkerState::kTracking ? 1
+                           : o.state == vision::MarkerState::kLost   ? 2
+                                                                     : 0});
+    }
+  }
+  s.markers_ready = !tracker_->next_to_place(s.next_marker, s.next_camera);
+  s.measured_valid = measured_.has_value();
+  if (measured_) s.measured_lips = *measured_;
+  s.speaker = speaker_;
+  s.script = script_;
+  s.schedule = schedule_;
+  s.schedule_position = schedule_position_;
+  const auto& [sentence, rep] = schedule_[static_cast<size_t>(
+      std::min<int>(schedule_position_, static_cast<int>(schedule_.size()) - 1))];
+  s.prompt = script_[static_cast<size_t>(sentence)];
+  s.recording = st.recording;
+  s.recording_s =
+      st.recording
+          ? std::chrono::duration<double>(std::chrono::steady_clock::now() - recording_started_)
+                .count()
+          : 0;
+  s.recording_error = st.recording_error;
+  s.neutral_captured = tracker_->neutral_captured();
+  s.takes = takes_;
+  s.chessboard_pairs = chessboard_pairs_;
+  s.calibration_summary = calibration_summary_;
+  s.job = job_;
+  s.job_log = job_log_;
+  s.scores = scores_;
+  for (int p = 0; p < 4; ++p) {
+    s.plot_true[p] = plot_true_[p];
+    s.plot_pred[p] = plot_pred_[p];
+    s.history[p] = history_[p];
+  }
+  s.model_summary = model_summary_.empty()
+                        ? "no model yet: record, track and train, or use the demo model"
+                        : model_summary_;
+  s.live = live_;
+  s.causal = causal_;
+  s.lips = live_ && paper_model_ ? lips_ : (measured_ ? *measured_ : std::array<double, 4>{});
+  if (!latencies_.empty()) {
+    std::vector<double> l(latencies_.begin(), latencies_.end());
+    std::sort(l.begin(), l.end());
+    s.latency_ms = l[l.size() / 2];
+    s.latency_p95_ms = l[std::min(l.size() - 1, l.size() * 95 / 100)];
+  }
+  const auto& m = causal_ ? causal_model_ : paper_model_;
+  s.lookahead_ms = m ? 1000.0 * audio::StreamingLipSync(m).latency_samples() / 16000.0 : 0;
+  s.audio_out = audio_out_;
+  s.audio_out_status = audio_out_status_;
+  s.message = message_;
+}
+
+void LiveSession::handle(const ui::PanelCommand& command) {
+  std::visit(
+      Overloaded{
+          [&](const ui::PlaceMarker& c) {
+            std::lock_guard lock(mutex_);
+            vision_commands_.push_back(c);
+          },
+          [&](const ui::PlaceAllFromSimulation& c) {
+            std::lock_guard lock(mutex_);
+            vision_commands_.push_back(c);
+          },
+          [&](const ui::ClearMarkers& c) {
+            std::lock_guard lock(mutex_);
+            vision_commands_.push_back(c);
+          },
+          [&](const ui::CaptureNeutral& c) {
+            std::lock_guard lock(mutex_);
+            vision_commands_.push_back(c);
+            message_ = "capturing the neutral face: keep still for half a second";
+          },
+          [&](const ui::StartRecording&) {
+            post_job("recording a take", [this] { record_take(); });
+          },
+          [&](const ui::StopRecording&) {
+            std::lock_guard lock(mutex_);
+            scripted_recording_ = false;  // the recording job sees this and stops
+          },
+          [&](const ui::SetSpeaker& c) {
+            std::lock_guard lock(mutex_);
+            speaker_ = c.name.empty() ? "speaker" : c.name;
+          },
+          [&](const ui::SkipPrompt& c) {
+            std::lock_guard lock(mutex_);
+            schedule_position_ =
+                std::clamp(schedule_position_ + c.delta, 0, static_cast<int>(schedule_.size()) - 1);
+          },
+          [&](const ui::CaptureChessboardPair&) {
+            std::lock_guard lock(mutex_);
+            const auto dir = options_.session_dir / "calibration";
+            std::filesystem::create_directories(dir);
+            char name[32];
+            for (int c = 0; c < 2; ++c) {
+              std::snprintf(name, sizeof name, "%s%02d.pgm", c == 0 ? "left" : "right",
+                            chessboard_pairs_ + 1);
+              const capture::Image& img = latest_[c];
+              std::FILE* f = std::fopen((dir / name).c_str(), "wb");
+              if (!f || img.empty()) continue;
+              std::fprintf(f, "P%d\n%d %d\n255\n",
+                           img.format == capture::PixelFormat::kRgb8 ? 6 : 5, img.width,
+                           img.height);
+              std::fwrite(img.pixels.data(), 1, img.pixels.size(), f);
+              std::fclose(f);
+            }
+            ++chessboard_pairs_;
+          },
+          [&](const ui::RunCalibration&) { post_job("calibrating", [this] { calibrate(); }); },
+          [&](const ui::UseSimulatedCalibration&) {
+            std::lock_guard lock(mutex_);
+            if (!devices_.rig) return;
+            calibration_ = devices_.rig->calibration();
+            pending_calibration_ = calibration_;
+            calibration_summary_ = "the simulated rig's own cameras (exact)";
+          },
+          [&](const ui::TrackTakes&) { post_job("tracking takes", [this] { track_takes(); }); },
+          [&](const ui::TrainModel&) { post_job("training", [this] { train(); }); },
+          [&](const ui::EvaluateModel&) { post_job("evaluating", [this] { evaluate(); }); },
+          [&](const ui::UseDemoModel&) {
+            post_job("building the demo model", [this] { make_demo_model(); });
+          },
+          [&](const ui::SetLive& c) {
+            std::lock_guard lock(mutex_);
+            live_ = c.on;
+            reset_stream_ = true;
+          },
+          [&](const ui::SetCausal& c) {
+            std::lock_guard lock(mutex_);
+            causal_ = c.on;
+            reset_stream_ = true;
+            latencies_.clear();
+          },
+          [&](const ui::SetAudioOut& c) {
+            std::lock_guard lock(mutex_);
+            audio_out_ = c.on;
+            if (!c.on) audio_out_status_.clear();
+          },
+          [&](const ui::OrbitFace&) {},
+      },
+      command);
+}
+
+}  // namespace speechface::app

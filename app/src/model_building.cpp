@@ -1,0 +1,66 @@
+#include "model_building.h"
+
+#include <cstdio>
+
+#include "assets.h"
+#include "audio/corpus.h"
+#include "audio/model_file.h"
+#include "audio/simulated_speaker.h"
+#include "capture/sentence_script.h"
+
+namespace speechface::app {
+namespace {
+
+// Newer than every file of the corpus?
+bool up_to_date(const std::filesystem::path& model, const std::filesystem::path& corpus) {
+  if (!std::filesystem::exists(model)) return false;
+  const auto t = std::filesystem::last_write_time(model);
+  for (const auto& e : std::filesystem::directory_iterator(corpus)) {
+    if (e.last_write_time() > t) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
+                                    const std::filesystem::path& model_dir) {
+  std::filesystem::create_directories(model_dir);
+  const audio::Corpus corpus = audio::open_corpus(corpus_dir);
+  LipSyncModels out;
+  std::vector<audio::TakeData> takes;
+  for (bool causal : {false, true}) {
+    const auto path = model_dir / (causal ? "causal.model" : "paper.model");
+    audio::Model model;
+    if (up_to_date(path, corpus_dir)) {
+      model = audio::load_model(path);
+    } else {
+      audio::ModelSettings s;  // the paper's defaults
+      s.context.causal = causal;
+      if (takes.empty()) takes = audio::load_corpus(corpus, s.features);
+      std::vector<audio::TrainingTake> train;
+      for (const auto& t : takes) train.push_back({t.features, t.targets});
+      model = audio::train_model(train, s, takes.front().feature_names, takes.front().param_names);
+      audio::save_model(model, path);
+    }
+    auto p = std::make_shared<const audio::Predictor>(std::move(model));
+    (causal ? out.causal : out.paper) = p;
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "model: %zu takes, %zu table rows, %s and a causal twin (%s)",
+                corpus.takes.size(), out.paper->model().inputs.rows,
+                out.paper->model().settings.describe().c_str(), model_dir.c_str());
+  out.summary = buf;
+  return out;
+}
+
+std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir) {
+  if (!std::filesystem::exists(dir / "takes.csv")) {
+    audio::DemoCorpusOptions o;
+    o.sentences = capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"));
+    audio::write_demo_corpus(dir, o);
+  }
+  return dir;
+}
+
+}  // namespace speechface::app

@@ -1,0 +1,83 @@
+#include "vision/live_face_tracker.h"
+
+namespace speechface::vision {
+
+LiveFaceTracker::LiveFaceTracker(const MarkerSet& set, const StereoCalibration& calibration)
+    : set_(set),
+      recon_(set, calibration),
+      calibration_(calibration),
+      trackers_{MarkerTracker(set.size()), MarkerTracker(set.size())} {}
+
+void LiveFaceTracker::set_calibration(const StereoCalibration& calibration) {
+  calibration_ = calibration;
+  recon_ = FaceReconstructor(set_, calibration_);
+  neutral_set_ = false;
+  neutral_samples_.clear();
+}
+
+void LiveFaceTracker::place(int camera, int marker, const Vec2& px, const capture::Image& frame) {
+  trackers_[camera].place(static_cast<size_t>(marker), px, frame);
+  if (ready()) {
+    recon_ = FaceReconstructor(set_, calibration_);  // a fresh head frame for the new placement
+    neutral_set_ = false;
+    neutral_samples_.clear();
+  }
+}
+
+void LiveFaceTracker::clear() {
+  trackers_[0] = MarkerTracker(set_.size());
+  trackers_[1] = MarkerTracker(set_.size());
+  recon_ = FaceReconstructor(set_, calibration_);
+  lips_.reset();
+  neutral_set_ = false;
+  neutral_samples_.clear();
+}
+
+void LiveFaceTracker::capture_neutral(int frames) {
+  neutral_set_ = false;
+  neutral_samples_.clear();
+  neutral_frames_wanted_ = frames;
+}
+
+bool LiveFaceTracker::next_to_place(int& marker, int& camera) const {
+  for (size_t m = 0; m < set_.size(); ++m) {
+    for (int c = 0; c < 2; ++c) {
+      if (trackers_[c].observations()[m].state == MarkerState::kUnplaced) {
+        marker = static_cast<int>(m);
+        camera = c;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool LiveFaceTracker::ready() const {
+  int m = 0, c = 0;
+  return !next_to_place(m, c);
+}
+
+void LiveFaceTracker::track(const capture::Image* left, const capture::Image* right) {
+  if (left) trackers_[0].track(*left);
+  if (right) trackers_[1].track(*right);
+  lips_.reset();
+  if (!ready() || !left || !right) return;
+  const ReconstructedFrame f = recon_.add(trackers_[0].observations(), trackers_[1].observations());
+  if (!f.lips_mm) return;
+  if (!neutral_set_) {
+    neutral_samples_.push_back(*f.lips_mm);
+    if (static_cast<int>(neutral_samples_.size()) >= neutral_frames_wanted_) {
+      neutral_ = {};
+      for (const auto& s : neutral_samples_)
+        for (size_t p = 0; p < 4; ++p)
+          neutral_[p] += s[p] / static_cast<double>(neutral_samples_.size());
+      neutral_set_ = true;
+    }
+    return;
+  }
+  LipParameters d;
+  for (size_t p = 0; p < 4; ++p) d[p] = (*f.lips_mm)[p] - neutral_[p];
+  lips_ = d;
+}
+
+}  // namespace speechface::vision
