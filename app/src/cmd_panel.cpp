@@ -28,11 +28,6 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));
 }
 
-std::filesystem::path default_session() {
-  const char* home = std::getenv("HOME");
-  return std::filesystem::path(home ? home : "/tmp") / "speechface-session";
-}
-
 }  // namespace
 
 void register_panel(CLI::App& app) {
@@ -47,7 +42,7 @@ void register_panel(CLI::App& app) {
       "--no-sim-markers", [o](int64_t) { o->live.place_markers_from_simulation = false; },
       "On the simulated rig, leave the markers for the operator to click");
   c->callback([o] {
-    if (o->live.session_dir.empty()) o->live.session_dir = default_session();
+    if (o->live.session_dir.empty()) o->live.session_dir = default_session_dir();
     o->height = o->width * 9 / 16;
     if (const int r = run_panel(*o)) std::exit(r);
   });

@@ -1,9 +1,12 @@
-// speechface start: the built-in default. Until the operator panel exists it
-// walks the offline pipeline on the simulated speaker: demo corpus, held-out
-// evaluation (Table 2 layout), a trained model, a prediction for a new sentence.
+// speechface start: the built-in default. With a display, the operator panel on
+// the simulated rig (live lip-sync from the first second). Without one (or with
+// --headless) a walk through the offline pipeline on the simulated speaker:
+// demo corpus, held-out evaluation (Table 2 layout), a trained model, a
+// prediction for a new sentence.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "assets.h"
@@ -16,15 +19,17 @@
 #include "capture/sentence_script.h"
 #include "commands.h"
 #include "corpus_evaluation.h"
+#include "panel_app.h"
 
 namespace speechface::app {
 namespace {
 
 struct StartArgs {
   std::string workdir;
+  bool headless = false;
 };
 
-void run_start(const StartArgs& a) {
+void run_walkthrough(const StartArgs& a) {
   const std::filesystem::path dir =
       a.workdir.empty() ? cache_dir() / "demo" : std::filesystem::path(a.workdir);
   const auto corpus_dir = dir / "corpus";
@@ -67,14 +72,34 @@ void run_start(const StartArgs& a) {
   std::printf("\nNext: speechface evaluate %s --compare --plot fig3.png\n", corpus_dir.c_str());
 }
 
+void run_start(const StartArgs& a) {
+  if (!a.headless && display_available()) {
+    PanelAppOptions o;  // the simulated rig: two virtual cameras and the simulated speaker
+    o.live.session_dir = default_session_dir();
+    std::printf("The operator panel on the simulated rig; takes and models go to %s\n",
+                o.live.session_dir.c_str());
+    std::fflush(stdout);
+    if (const int r = run_panel(o)) std::exit(r);
+    return;
+  }
+  if (!a.headless)
+    std::printf(
+        "No display here, so no panel: the offline pipeline instead. To see the panel on a "
+        "headless machine: xvfb-run -a speechface demo --screenshot panel.png\n\n");
+  run_walkthrough(a);
+}
+
 }  // namespace
 
 void register_start(CLI::App& app) {
   auto args = std::make_shared<StartArgs>();
   CLI::App* c = app.add_subcommand(
       "start",
-      "The built-in default: the pipeline on the simulated speaker (no hardware needed).\n"
+      "The built-in default (no hardware needed): the operator panel on the simulated rig, "
+      "or without a display the offline pipeline on the simulated speaker.\n"
       "Example: speechface start");
+  c->add_flag("--headless", args->headless,
+              "The offline pipeline in the terminal, even when there is a display");
   c->add_option("--workdir", args->workdir,
                 "Where the demo corpus and model go (default: ~/.cache/speechface/demo)");
   c->callback([args] { run_start(*args); });

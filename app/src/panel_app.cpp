@@ -8,7 +8,6 @@
 #include <imgui.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -27,11 +26,18 @@ namespace {
 
 std::string glfw_error;
 
+// Where a frame's time goes, averaged over the last second.
+struct FrameCost {
+  double poll_ms = 0, face_ms = 0, ui_ms = 0, swap_ms = 0;
+};
+
 void write_state(const std::string& path, const ui::PanelSnapshot& s,
-                 const ui::OperatorPanel& panel, int64_t frames) {
+                 const ui::OperatorPanel& panel, int64_t frames, const FrameCost& cost) {
   nlohmann::json j;
   j["frames"] = frames;
   j["ui_fps"] = s.ui_fps;
+  j["frame_ms"] = {
+      {"poll", cost.poll_ms}, {"face", cost.face_ms}, {"ui", cost.ui_ms}, {"swap", cost.swap_ms}};
   j["simulated"] = s.simulated;
   j["views"] = nlohmann::json::array();
   j["markers"] = nlohmann::json::array();
@@ -77,6 +83,21 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
 }
 
 }  // namespace
+
+std::filesystem::path default_session_dir() {
+  const char* home = std::getenv("HOME");
+  return std::filesystem::path(home && *home ? home : "/tmp") / "speechface-session";
+}
+
+bool display_available() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  if ((!x || !*x) && (!wl || !*wl)) return false;
+  glfwSetErrorCallback([](int, const char* m) { glfw_error = m; });
+  if (!glfwInit()) return false;
+  glfwTerminate();
+  return true;
+}
 
 int run_panel(const PanelAppOptions& o) {
   glfwSetErrorCallback([](int, const char* m) { glfw_error = m; });
@@ -126,6 +147,7 @@ int run_panel(const PanelAppOptions& o) {
     auto fps_mark = last_state;
     int fps_frames = 0;
     double ui_fps = 0;
+    FrameCost cost, cost_sum;
     const auto frame_budget = std::chrono::microseconds(16667);
     while (!glfwWindowShouldClose(window)) {
       const auto frame_start = std::chrono::steady_clock::now();
@@ -183,13 +205,13 @@ int run_panel(const PanelAppOptions& o) {
       }
       glfwSwapBuffers(window);
       const auto t_swap = std::chrono::steady_clock::now();
-      if (std::getenv("SPEECHFACE_PROFILE") && frames % 60 == 0) {
-        auto ms = [](auto a, auto b) {
-          return std::chrono::duration<double, std::milli>(b - a).count();
-        };
-        std::fprintf(stderr, "poll %.1f face %.1f ui %.1f swap %.1f ms\n", ms(frame_start, t_poll),
-                     ms(t_poll, t_face), ms(t_face, t_ui), ms(t_ui, t_swap));
-      }
+      const auto ms = [](auto a, auto b) {
+        return std::chrono::duration<double, std::milli>(b - a).count();
+      };
+      cost_sum.poll_ms += ms(frame_start, t_poll);
+      cost_sum.face_ms += ms(t_poll, t_face);
+      cost_sum.ui_ms += ms(t_face, t_ui);
+      cost_sum.swap_ms += ms(t_ui, t_swap);
       session.face_shown(audio_ns, capture::monotonic_ns());
       for (const auto& c : commands) {
         if (const auto* orbit = std::get_if<ui::OrbitFace>(&c)) {
@@ -204,11 +226,14 @@ int run_panel(const PanelAppOptions& o) {
       const auto now = std::chrono::steady_clock::now();
       if (now - fps_mark >= std::chrono::seconds(1)) {
         ui_fps = fps_frames / std::chrono::duration<double>(now - fps_mark).count();
+        cost = {cost_sum.poll_ms / fps_frames, cost_sum.face_ms / fps_frames,
+                cost_sum.ui_ms / fps_frames, cost_sum.swap_ms / fps_frames};
+        cost_sum = {};
         fps_frames = 0;
         fps_mark = now;
       }
       if (!o.state_file.empty() && (now - last_state > std::chrono::milliseconds(500) || last)) {
-        write_state(o.state_file, snap, panel, frames);
+        write_state(o.state_file, snap, panel, frames, cost);
         last_state = now;
       }
       if (last) break;

@@ -4,6 +4,7 @@
 // count, a screenshot and a state file the tools can read.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "live_session.h"
@@ -19,6 +20,12 @@ struct PanelAppOptions {
   int height = 900;
   bool wait_for_model = false;  // start counting frames once the lip-sync model is live
 };
+
+// ~/speechface-session: where the panel keeps takes, corpus and models.
+std::filesystem::path default_session_dir();
+
+// True when a window can be opened here (an X or Wayland display answers).
+bool display_available();
 
 // Returns the process exit code.
 int run_panel(const PanelAppOptions& options);

@@ -134,7 +134,7 @@ TEST(Cli, RealSpeechThroughADemoModel) {
   // The built-in demo end to end, then the real recording through its model.
   SPEECHFACE_REQUIRE_SHARED(wav, "speech/speech_orig_16k.wav");
   const auto dir = test::fresh_temp_dir("cli-start");
-  auto r = run_command(sf() + " start --workdir " + dir.string());
+  auto r = run_command(sf() + " start --headless --workdir " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("PCBF n=5"), std::string::npos);
   r = run_command(sf() + " predict " + (dir / "demo.model").string() + " " + wav.string() +
