@@ -11,6 +11,7 @@
 #include "capture/alsa_playback.h"
 #include "capture/sentence_script.h"
 #include "model_building.h"
+#include "vision/marker_snap.h"
 
 namespace speechface::app {
 
@@ -148,42 +149,55 @@ void LiveSession::vision_loop() {
     }
     for (const auto& command : commands) {
       std::visit(
-          Overloaded{
-              [&](const ui::PlaceMarker& p) {
-                if (p.camera >= 0 && p.camera < 2 && slot.has_frame[p.camera]) {
-                  try {
-                    tracker_->place(p.camera, p.marker, {p.x, p.y}, slot.frames[p.camera].image);
-                  } catch (const std::exception& e) {
-                    std::lock_guard lock(mutex_);
-                    message_ = e.what();
-                  }
-                }
-              },
-              [&](const ui::PlaceAllFromSimulation& p) {
-                if (!devices_.rig) return;
-                if (!slot.has_frame[0] || !slot.has_frame[1]) {  // try again on a full pair
-                  std::lock_guard lock(mutex_);
-                  vision_commands_.push_back(p);
-                  return;
-                }
-                const double t = static_cast<double>(slot.frames[0].info.device_t_ns) / 1e9;
-                const vision::RigState st =
-                    simulated_state(*devices_.speaker, t, devices_.sim_head_motion);
-                for (int c = 0; c < 2; ++c) {
-                  const auto px = devices_.rig->marker_pixels(c, st);
-                  for (size_t m = 0; m < px.size(); ++m)
-                    tracker_->place(c, static_cast<int>(m), px[m], slot.frames[c].image);
-                }
-              },
-              [&](const ui::ClearMarkers&) { tracker_->clear(); },
-              [&](const ui::CaptureNeutral&) { tracker_->capture_neutral(); }, [&](const auto&) {}},
+          Overloaded{[&](const ui::PlaceMarker& p) {
+                       if (p.camera >= 0 && p.camera < 2 && slot.has_frame[p.camera]) {
+                         try {
+                           const capture::Image& img = slot.frames[p.camera].image;
+                           vision::Vec2 at{p.x, p.y};
+                           if (!p.exact) at = vision::snap_to_marker(img, at).value_or(at);
+                           tracker_->place(p.camera, p.marker, at, img);
+                         } catch (const std::exception& e) {
+                           std::lock_guard lock(mutex_);
+                           message_ = e.what();
+                         }
+                       }
+                     },
+                     [&](const ui::PlaceAllFromSimulation& p) {
+                       if (!devices_.rig) return;
+                       if (!slot.has_frame[0] || !slot.has_frame[1]) {  // try again on a full pair
+                         std::lock_guard lock(mutex_);
+                         vision_commands_.push_back(p);
+                         return;
+                       }
+                       const double t = static_cast<double>(slot.frames[0].info.device_t_ns) / 1e9;
+                       const vision::RigState st =
+                           simulated_state(*devices_.speaker, t, devices_.sim_head_motion);
+                       for (int c = 0; c < 2; ++c) {
+                         const auto px = devices_.rig->marker_pixels(c, st);
+                         for (size_t m = 0; m < px.size(); ++m)
+                           tracker_->place(c, static_cast<int>(m), px[m], slot.frames[c].image);
+                       }
+                     },
+                     [&](const ui::ClearMarkers&) { tracker_->clear(); },
+                     [&](const ui::CaptureNeutral&) { tracker_->capture_neutral(); },
+                     [&](const auto&) {}},
           command);
     }
     tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
                     slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+    std::vector<vision::Vec2> truth[2];
+    if (devices_.rig) {  // where the simulated markers really are in these pictures
+      for (int c = 0; c < 2; ++c) {
+        if (!slot.has_frame[c]) continue;
+        const double t = static_cast<double>(slot.frames[c].info.device_t_ns) / 1e9;
+        truth[c] = devices_.rig->marker_pixels(
+            c, simulated_state(*devices_.speaker, t, devices_.sim_head_motion));
+      }
+    }
     std::lock_guard lock(mutex_);
     for (int c = 0; c < 2; ++c) {
       if (!slot.has_frame[c]) continue;
+      truth_[c] = std::move(truth[c]);
       to_rgb(slot.frames[c].image, rgb_[c]);
       img_w_[c] = slot.frames[c].image.width;
       img_h_[c] = slot.frames[c].image.height;

@@ -94,6 +94,9 @@ class LiveSession {
   int img_w_[2] = {0, 0}, img_h_[2] = {0, 0};
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];
+  std::vector<vision::Vec2> truth_[2];
+  bool recording_queued_ = false;  // a take waits in the job queue  // the simulated rig's marker
+                                   // pixels in those pictures
   std::optional<vision::LipParameters> measured_;
   capture::Image latest_[2];  // for chessboard capture and init files
   // audio / lip-sync

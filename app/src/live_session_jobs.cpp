@@ -62,6 +62,7 @@ void LiveSession::record_take() {
     std::lock_guard lock(mutex_);
     std::tie(sentence, repetition) = schedule_[static_cast<size_t>(schedule_position_)];
     scripted_recording_ = true;
+    recording_queued_ = false;
   }
   const auto dir = next_take_dir(sentence, repetition);
   capture::TakeInfo info;
@@ -82,8 +83,14 @@ void LiveSession::record_take() {
     int64_t start = s.first_sample - lead;
     while (start < now + 1600) start += len;
     log("waiting for the speaker to start \"" + info.sentence + "\"");
-    while (running_ && (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL < start)
+    while (running_ && (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL < start) {
       std::this_thread::sleep_for(5ms);
+      std::lock_guard lock(mutex_);
+      if (!scripted_recording_) {  // stopped before it began: nothing recorded
+        message_ = "take cancelled";
+        return;
+      }
+    }
     max_slots = (lead + static_cast<int64_t>(s.take.audio.size()) + tail) * 60 / 16000;
   }
   capture_->start_recording(dir, info, max_slots);

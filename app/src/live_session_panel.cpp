@@ -61,6 +61,9 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
                            : o.state == vision::MarkerState::kLost   ? 2
                                                                      : 0});
     }
+    v.truth.clear();
+    for (const auto& t : truth_[c])
+      v.truth.push_back({static_cast<float>(t.x), static_cast<float>(t.y), 1, 1});
   }
   s.markers_ready = !tracker_->next_to_place(s.next_marker, s.next_camera);
   s.measured_valid = measured_.has_value();

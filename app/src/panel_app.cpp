@@ -7,7 +7,10 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -25,6 +28,24 @@ namespace speechface::app {
 namespace {
 
 std::string glfw_error;
+volatile std::sig_atomic_t g_stop = 0;  // Ctrl-C or SIGTERM: close the panel as its window would
+
+// ImGui 1.86 reads key state once a frame: a key pressed and released between
+// two frames (a quick tap, or xdotool) would never be seen. Such releases wait
+// until the frame that saw the press has been drawn.
+std::vector<int> g_pressed_this_frame;
+std::vector<std::array<int, 4>> g_deferred_releases;
+
+void key_callback(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  const bool seen_pressed = std::find(g_pressed_this_frame.begin(), g_pressed_this_frame.end(),
+                                      key) != g_pressed_this_frame.end();
+  if (action == GLFW_RELEASE && seen_pressed) {
+    g_deferred_releases.push_back({key, scancode, action, mods});
+    return;
+  }
+  if (action == GLFW_PRESS) g_pressed_this_frame.push_back(key);
+  ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+}
 
 // Where a frame's time goes, averaged over the last second.
 struct FrameCost {
@@ -41,6 +62,7 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["simulated"] = s.simulated;
   j["views"] = nlohmann::json::array();
   j["markers"] = nlohmann::json::array();
+  j["truth"] = nlohmann::json::array();
   for (int c = 0; c < 2; ++c) {
     const ui::ScreenRect r = panel.view_rect(c);
     j["views"].push_back({{"x", r.x},
@@ -54,6 +76,9 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
     for (const auto& mk : s.views[c].markers)
       m.push_back({{"state", mk.state}, {"x", mk.x}, {"y", mk.y}, {"confidence", mk.confidence}});
     j["markers"].push_back(m);
+    nlohmann::json t = nlohmann::json::array();
+    for (const auto& mk : s.views[c].truth) t.push_back({{"x", mk.x}, {"y", mk.y}});
+    j["truth"].push_back(t);
   }
   j["next_marker"] = s.next_marker;
   j["next_camera"] = s.next_camera;
@@ -122,6 +147,7 @@ int run_panel(const PanelAppOptions& o) {
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  glfwSetKeyCallback(window, key_callback);  // in front of the backend's
   ImGui_ImplOpenGL3_Init("#version 330");
   int code = 0;
   {
@@ -149,7 +175,10 @@ int run_panel(const PanelAppOptions& o) {
     double ui_fps = 0;
     FrameCost cost, cost_sum;
     const auto frame_budget = std::chrono::microseconds(16667);
-    while (!glfwWindowShouldClose(window)) {
+    g_stop = 0;
+    std::signal(SIGINT, [](int) { g_stop = 1; });
+    std::signal(SIGTERM, [](int) { g_stop = 1; });
+    while (!glfwWindowShouldClose(window) && !g_stop) {
       const auto frame_start = std::chrono::steady_clock::now();
       glfwPollEvents();
       const auto t_poll = std::chrono::steady_clock::now();
@@ -174,6 +203,7 @@ int run_panel(const PanelAppOptions& o) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
+      g_pressed_this_frame.clear();
       commands.clear();
       panel.draw(snap, commands);
       ImGui::Render();
@@ -213,6 +243,9 @@ int run_panel(const PanelAppOptions& o) {
       cost_sum.ui_ms += ms(t_face, t_ui);
       cost_sum.swap_ms += ms(t_ui, t_swap);
       session.face_shown(audio_ns, capture::monotonic_ns());
+      for (const auto& [key, scancode, action, mods] : g_deferred_releases)
+        ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+      g_deferred_releases.clear();
       for (const auto& c : commands) {
         if (const auto* orbit = std::get_if<ui::OrbitFace>(&c)) {
           view.yaw_deg = orbit->yaw;
@@ -232,7 +265,7 @@ int run_panel(const PanelAppOptions& o) {
         fps_frames = 0;
         fps_mark = now;
       }
-      if (!o.state_file.empty() && (now - last_state > std::chrono::milliseconds(500) || last)) {
+      if (!o.state_file.empty() && (now - last_state > std::chrono::milliseconds(100) || last)) {
         write_state(o.state_file, snap, panel, frames, cost);
         last_state = now;
       }
@@ -242,6 +275,8 @@ int run_panel(const PanelAppOptions& o) {
       if (spent < frame_budget) std::this_thread::sleep_for(frame_budget - spent);
     }
   }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -15,7 +15,7 @@ struct PanelAppOptions {
   LiveOptions live;
   int frames = 0;          // stop after this many frames (0: when the window closes)
   std::string screenshot;  // PNG of the last frame
-  std::string state_file;  // JSON of the panel's state, written twice a second and at the end
+  std::string state_file;  // JSON of the panel's state, written ten times a second and at the end
   int width = 1600;
   int height = 900;
   bool wait_for_model = false;  // start counting frames once the lip-sync model is live

@@ -40,7 +40,11 @@ ChildProcess::~ChildProcess() {
 bool ChildProcess::running() {
   if (pid_ <= 0) return false;
   int status = 0;
-  return waitpid(pid_, &status, WNOHANG) == 0;
+  const pid_t r = waitpid(pid_, &status, WNOHANG);
+  if (r == 0) return true;
+  if (r == pid_) exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  pid_ = -1;  // reaped: wait() gives its exit code
+  return false;
 }
 
 void ChildProcess::kill(int signal) {
@@ -48,11 +52,12 @@ void ChildProcess::kill(int signal) {
 }
 
 int ChildProcess::wait() {
-  if (pid_ <= 0) return -1;
+  if (pid_ <= 0) return exit_code_;
   int status = 0;
   if (waitpid(pid_, &status, 0) != pid_) return -1;
   pid_ = -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return exit_code_;
 }
 
 bool ensure_loopback_address(int n) {

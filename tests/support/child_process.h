@@ -21,11 +21,12 @@ class ChildProcess {
   pid_t pid() const { return pid_; }
   bool running();
   void kill(int signal);
-  // Waits for it to exit; its exit status, or -1.
+  // Waits for it to exit; its exit status, or -1 (killed by a signal).
   int wait();
 
  private:
   pid_t pid_ = -1;
+  int exit_code_ = -1;
 };
 
 // Makes sure 127.0.0.<n> exists on lo (needs root); false when it cannot.

@@ -7,6 +7,7 @@
 
 #include "test_paths.h"
 #include "vision/face_reconstruction.h"
+#include "vision/marker_snap.h"
 #include "vision/marker_tracker.h"
 #include "vision/virtual_rig.h"
 
@@ -233,6 +234,56 @@ TEST(Tracker, RejectsMarkersAtTheBorder) {
   const capture::Image img(100, 100, capture::PixelFormat::kMono8);
   EXPECT_THROW(t.place(0, {2, 50}, img), std::invalid_argument);
   EXPECT_THROW(t.place(3, {50, 50}, img), std::out_of_range);
+}
+
+TEST(MarkerSnap, AClickNearAMarkerFindsItsCentre) {
+  // The operator clicks a view shown at about half size: up to 3 image pixels off.
+  const VirtualRig rig(markers());
+  RigState s;
+  s.lips_mm = {1.0, 6.0, 3.0, 4.0};  // the mouth a little open
+  double worst_snapped = 0;
+  std::vector<double> errors;
+  size_t snapped = 0, markers_seen = 0;
+  for (int c = 0; c < 2; ++c) {
+    const capture::Image img = rig.render(c, s, 0);
+    const std::vector<Vec2> truth = rig.marker_pixels(c, s);
+    const std::vector<bool> hidden = rig.occluded(c, s);
+    for (size_t i = 0; i < truth.size(); ++i) {
+      if (hidden[i]) continue;
+      ++markers_seen;
+      for (const Vec2 off : {Vec2{3, 0}, Vec2{-2, 2}, Vec2{0, -3}, Vec2{2.2, 1.7}}) {
+        const auto p = snap_to_marker(img, {truth[i].x + off.x, truth[i].y + off.y});
+        ASSERT_TRUE(p.has_value()) << "camera " << c << " marker " << i;
+        ++snapped;
+        worst_snapped = std::max(worst_snapped, std::hypot(p->x - truth[i].x, p->y - truth[i].y));
+        errors.push_back(std::hypot(p->x - truth[i].x, p->y - truth[i].y));
+      }
+    }
+  }
+  EXPECT_GE(markers_seen, 50u);
+  EXPECT_EQ(snapped, 4 * markers_seen);
+  // From 3 px off to under a pixel. The worst are the lip markers, half on the
+  // lip and half on the skin or the open mouth: the darker side pulls them by
+  // up to 0.8 px; markers on even skin land within a few tenths.
+  EXPECT_LT(worst_snapped, 1.0);
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.2);
+}
+
+TEST(MarkerSnap, AClickOnPlainSkinStaysNothing) {
+  const VirtualRig rig(markers());
+  RigState s;
+  const capture::Image img = rig.render(0, s, 0);
+  // Halfway between the forehead centre and the nose bridge: bare skin
+  // (checked below: no marker within 12 px).
+  const std::vector<Vec2> truth = rig.marker_pixels(0, s);
+  const Vec2 forehead{(truth[0].x + truth[3].x) / 2, (truth[0].y + truth[3].y) / 2};
+  for (const Vec2& t : truth) ASSERT_GT(std::hypot(t.x - forehead.x, t.y - forehead.y), 12);
+  EXPECT_FALSE(snap_to_marker(img, forehead).has_value());
+  // Off the image: nothing, no crash.
+  EXPECT_FALSE(snap_to_marker(img, {-100, -100}).has_value());
+  // An empty frame has no markers.
+  EXPECT_FALSE(snap_to_marker(capture::Image(64, 64, capture::PixelFormat::kMono8), {32, 32}));
 }
 
 }  // namespace

@@ -32,8 +32,8 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
   if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('R', false)) {
     if (s.recording) {
       out.push_back(StopRecording{});
-    } else if (s.job.empty()) {
-      out.push_back(StartRecording{});
+    } else {
+      out.push_back(StartRecording{});  // waits for a job that is running, once
     }
   }
   const ImVec2 size = ImGui::GetIO().DisplaySize;

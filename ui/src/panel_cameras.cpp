@@ -1,6 +1,8 @@
 // The two camera views: live pictures, markers with labels and confidence,
 // placement by click (the panel asks for each marker in turn, in both views),
-// drag to correct, a lost marker placed again with one click.
+// drag to correct, a lost marker placed again with one click. A loupe shows
+// the picture around the mouse at full resolution and more while placing; a
+// click goes to the marker's centre nearby unless Shift is held.
 #include <epoxy/gl.h>
 #include <imgui.h>
 
@@ -35,6 +37,27 @@ void upload(CameraViewState& v, const CameraImage& img) {
   v.uploaded_version = img.version;
 }
 
+// The picture around (mx, my) in image pixels, magnified, with a cross hair
+// where a click would go.
+void loupe(const CameraViewState& v, const CameraImage& img, float mx, float my, const char* text) {
+  constexpr float kHalf = 20;   // image pixels either side
+  constexpr float kSize = 200;  // on screen
+  const float w = static_cast<float>(img.width), h = static_cast<float>(img.height);
+  ImGui::BeginTooltip();
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)), {kSize, kSize},
+               {(mx - kHalf) / w, (my - kHalf) / h}, {(mx + kHalf) / w, (my + kHalf) / h});
+  const ImVec2 lo = ImGui::GetItemRectMin();
+  const ImVec2 c{lo.x + kSize / 2, lo.y + kSize / 2};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddLine({c.x - 12, c.y}, {c.x - 3, c.y}, IM_COL32(255, 220, 80, 255), 1.5f);
+  dl->AddLine({c.x + 3, c.y}, {c.x + 12, c.y}, IM_COL32(255, 220, 80, 255), 1.5f);
+  dl->AddLine({c.x, c.y - 12}, {c.x, c.y - 3}, IM_COL32(255, 220, 80, 255), 1.5f);
+  dl->AddLine({c.x, c.y + 3}, {c.x, c.y + 12}, IM_COL32(255, 220, 80, 255), 1.5f);
+  if (*text) ImGui::TextUnformatted(text);
+  ImGui::TextDisabled("x %.1f  y %.1f   Shift: place exactly here", mx, my);
+  ImGui::EndTooltip();
+}
+
 void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
           std::vector<PanelCommand>& out) {
   const CameraImage& img = s.views[c];
@@ -54,6 +77,13 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 mouse = ImGui::GetMousePos();
   const float mx = (mouse.x - origin.x) / v.scale, my = (mouse.y - origin.y) / v.scale;
+  if (v.show_truth) {
+    for (const MarkerView& t : img.truth) {
+      const ImVec2 p{origin.x + t.x * v.scale, origin.y + t.y * v.scale};
+      dl->AddLine({p.x - 3, p.y}, {p.x + 3, p.y}, IM_COL32(255, 255, 255, 200));
+      dl->AddLine({p.x, p.y - 3}, {p.x, p.y + 3}, IM_COL32(255, 255, 255, 200));
+    }
+  }
   // Markers.
   int near = -1;
   float near_d = 8.0f / v.scale;
@@ -83,10 +113,12 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
                 mk.state == 2 ? IM_COL32(255, 90, 90, 255) : IM_COL32(200, 255, 210, 170),
                 fdp.c_str());
   }
-  if (near >= 0 && ImGui::IsItemHovered()) {
+  char tip[160] = "";
+  if (near >= 0) {
     const MarkerView& mk = img.markers[static_cast<size_t>(near)];
-    ImGui::SetTooltip("%s\nconfidence %.2f%s", s.marker_names[static_cast<size_t>(near)].c_str(),
-                      mk.confidence, mk.state == 2 ? "\nLOST: click to place it again" : "");
+    std::snprintf(tip, sizeof tip, "%s, confidence %.2f%s",
+                  s.marker_names[static_cast<size_t>(near)].c_str(), mk.confidence,
+                  mk.state == 2 ? "\nLOST: click to place it again" : "\ndrag to correct");
   }
   // The marker the panel asks for next, in this view.
   const bool asking = !s.markers_ready && s.next_camera == c &&
@@ -94,14 +126,17 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
   if (asking)
     dl->AddRect(origin, {origin.x + size.x, origin.y + size.y}, IM_COL32(255, 220, 80, 255), 0, 0,
                 2.5f);
+  const bool exact = ImGui::GetIO().KeyShift;
+  if (ImGui::IsItemHovered() && (asking || v.dragging >= 0 || near >= 0))
+    loupe(v, img, mx, my, tip);
   if (ImGui::IsItemHovered()) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       if (near >= 0 && img.markers[static_cast<size_t>(near)].state == 2) {
-        out.push_back(PlaceMarker{c, near, mx, my});  // a lost marker: placed again with one click
+        out.push_back(PlaceMarker{c, near, mx, my, exact});  // a lost one: placed again
       } else if (near >= 0) {
         v.dragging = near;  // drag to correct
       } else if (asking) {
-        out.push_back(PlaceMarker{c, s.next_marker, mx, my});
+        out.push_back(PlaceMarker{c, s.next_marker, mx, my, exact});
       }
     }
     if (v.dragging >= 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
@@ -109,7 +144,7 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
     }
   }
   if (v.dragging >= 0 && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
-    out.push_back(PlaceMarker{c, v.dragging, mx, my});
+    out.push_back(PlaceMarker{c, v.dragging, mx, my, exact});
     v.dragging = -1;
   }
   ImGui::EndGroup();
@@ -120,7 +155,7 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
 void draw_cameras(const PanelSnapshot& s, CameraViewState views[2],
                   std::vector<PanelCommand>& out) {
   if (!s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size())) {
-    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view",
+    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view (Shift: exactly)",
                        s.marker_names[static_cast<size_t>(s.next_marker)].c_str(),
                        s.next_camera == 0 ? "left" : "right");
   } else if (s.markers_ready) {
@@ -131,6 +166,10 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2],
   if (s.simulated) {
     if (ImGui::SmallButton("Place all from the simulated rig"))
       out.push_back(PlaceAllFromSimulation{});
+    ImGui::SameLine();
+    if (ImGui::Checkbox("truth", &views[0].show_truth)) views[1].show_truth = views[0].show_truth;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Show where the simulated markers really are (white crosses)");
     ImGui::SameLine();
   }
   if (ImGui::SmallButton("Clear markers")) out.push_back(ClearMarkers{});

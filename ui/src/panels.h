@@ -13,7 +13,8 @@ struct CameraViewState {
   int tex_w = 0, tex_h = 0;
   ScreenRect rect;
   float scale = 1;
-  int dragging = -1;  // marker being dragged
+  int dragging = -1;        // marker being dragged
+  bool show_truth = false;  // the simulated rig's true marker centres, as crosses
 };
 
 void draw_devices(const PanelSnapshot& s);

@@ -30,6 +30,7 @@ struct CameraImage {
   const uint8_t* rgb = nullptr;  // valid during the frame; nullptr when there is no picture
   uint64_t version = 0;          // changes when the picture does
   std::vector<MarkerView> markers;
+  std::vector<MarkerView> truth;  // the simulated rig's true marker centres (else empty)
 };
 
 struct TakeLine {
@@ -104,7 +105,8 @@ struct PanelSnapshot {
 struct PlaceMarker {
   int camera;
   int marker;
-  float x, y;
+  float x, y;          // image pixels of the click
+  bool exact = false;  // as clicked (Shift held); else moved to the marker's centre nearby
 };
 struct PlaceAllFromSimulation {};
 struct ClearMarkers {};

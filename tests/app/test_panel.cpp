@@ -1,0 +1,281 @@
+// The operator panel as its users drive it: a real window on the X display
+// (Xvfb under ctest), clicked and typed at with xdotool, observed through the
+// state file the panel writes (--state) and through its screenshot.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "child_process.h"
+#include "test_paths.h"
+
+namespace speechface {
+namespace {
+
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+bool have_display() {
+  const char* d = std::getenv("DISPLAY");
+  return d && *d;
+}
+
+bool have_xdotool() {
+  return test::run_command("xdotool version").exit_code == 0;
+}
+
+// The panel's window (1600x900) must fit on the screen for xdotool to reach it.
+bool screen_fits_panel() {
+  const auto r = test::run_command("xdotool getdisplaygeometry");
+  int w = 0, h = 0;
+  return std::sscanf(r.out.c_str(), "%d %d", &w, &h) == 2 && w >= 1600 && h >= 900;
+}
+
+#define REQUIRE_DISPLAY()                                                              \
+  do {                                                                                 \
+    if (!have_display())                                                               \
+      GTEST_SKIP() << "no X display: run the tests with ./run.sh test (it uses Xvfb)"; \
+  } while (0)
+
+json read_state(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  if (!in) return {};
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return {};
+  }
+}
+
+// Polls the state file until `ok` holds; the last state read.
+json wait_for_state(const std::filesystem::path& f, const std::function<bool(const json&)>& ok,
+                    std::chrono::seconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  json s;
+  while (std::chrono::steady_clock::now() < until) {
+    s = read_state(f);
+    if (!s.is_null() && ok(s)) return s;
+    std::this_thread::sleep_for(50ms);
+  }
+  return s;
+}
+
+// The panel's window, for xdotool's --window (coordinates inside it).
+std::string panel_window() {
+  for (int i = 0; i < 100; ++i) {
+    const auto r = test::run_command("xdotool search --onlyvisible --name '^speechface$'");
+    if (r.exit_code == 0 && !r.out.empty()) return r.out.substr(0, r.out.find('\n'));
+    std::this_thread::sleep_for(100ms);
+  }
+  return "";
+}
+
+void xdotool(const std::string& args) {
+  const auto r = test::run_command("xdotool " + args);
+  ASSERT_EQ(r.exit_code, 0) << "xdotool " << args << ": " << r.out;
+}
+
+// Screen position of image pixel (x, y) in camera view `c`.
+std::pair<int, int> screen_of(const json& s, int c, double x, double y) {
+  const json& v = s["views"][c];
+  const double scale = v["scale"].get<double>();
+  return {static_cast<int>(std::lround(v["x"].get<double>() + x * scale)),
+          static_cast<int>(std::lround(v["y"].get<double>() + y * scale))};
+}
+
+double distance_to_truth(const json& s, int c, int m) {
+  const json& mk = s["markers"][c][m];
+  const json& t = s["truth"][c][m];
+  return std::hypot(mk["x"].get<double>() - t["x"].get<double>(),
+                    mk["y"].get<double>() - t["y"].get<double>());
+}
+
+std::pair<int, int> png_size(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  unsigned char h[24] = {};
+  in.read(reinterpret_cast<char*>(h), sizeof h);
+  if (!in || h[1] != 'P' || h[2] != 'N' || h[3] != 'G') return {0, 0};
+  auto be32 = [&](int at) {
+    return (h[at] << 24) | (h[at + 1] << 16) | (h[at + 2] << 8) | h[at + 3];
+  };
+  return {be32(16), be32(20)};
+}
+
+TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
+  REQUIRE_DISPLAY();
+  const auto dir = test::fresh_temp_dir("panel-demo");
+  const auto r =
+      test::run_command(test::speechface_binary().string() + " demo --frames 240 --screenshot " +
+                        (dir / "panel.png").string() + " --state " + (dir / "state.json").string() +
+                        " --session " + (dir / "session").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(png_size(dir / "panel.png"), (std::pair<int, int>{1600, 900}));
+  const json s = read_state(dir / "state.json");
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["frames"], 240);
+  EXPECT_TRUE(s["simulated"].get<bool>());
+  // Both cameras stream at 60 fps; every marker is placed and tracked.
+  ASSERT_EQ(s["cameras"].size(), 2u);
+  for (const json& c : s["cameras"]) {
+    EXPECT_TRUE(c["running"].get<bool>()) << c;
+    EXPECT_NEAR(c["fps"].get<double>(), 60.0, 3.0) << c;
+  }
+  EXPECT_TRUE(s["markers_ready"].get<bool>());
+  for (int c = 0; c < 2; ++c) {
+    ASSERT_EQ(s["markers"][c].size(), 27u);
+    int tracking = 0;
+    for (int m = 0; m < 27; ++m) {
+      if (s["markers"][c][m]["state"] != 1) continue;
+      ++tracking;
+      EXPECT_LT(distance_to_truth(s, c, m), 1.5) << "camera " << c << " marker " << m;
+    }
+    EXPECT_GE(tracking, 25) << "camera " << c;
+  }
+  EXPECT_TRUE(s["measured_valid"].get<bool>());
+  // Live lip-sync on the demo model: predictions flow, and the face shows them
+  // after the look-ahead of the paper's delay line (5 frames = 83 ms) and more.
+  EXPECT_TRUE(s["live"].get<bool>());
+  EXPECT_FALSE(s["causal"].get<bool>());
+  EXPECT_GT(s["predictions"].get<int>(), 100);
+  const double lookahead = s["lookahead_ms"].get<double>();
+  EXPECT_NEAR(lookahead, 1000.0 * (5.0 / 60 + 1.0 / 60 + 1.0 / 60), 5.0);
+  EXPECT_GT(s["latency_ms"].get<double>(), lookahead);
+  EXPECT_LT(s["latency_ms"].get<double>(), lookahead + 250);
+}
+
+TEST(Panel, OperatorClicksMarkersIntoPlace) {
+  REQUIRE_DISPLAY();
+  if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (./run.sh installs it)";
+  ASSERT_TRUE(screen_fits_panel())
+      << "the X screen is smaller than the panel's 1600x900 window: run the tests with "
+         "./run.sh test (Xvfb at 1920x1080)";
+  const auto dir = test::fresh_temp_dir("panel-click");
+  const auto state = dir / "state.json";
+  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--no-sim-markers",
+                            "--state", state.string(), "--session", (dir / "session").string()},
+                           (dir / "panel.log").string());
+  json s = wait_for_state(
+      state,
+      [](const json& j) {
+        return j["views"][0]["w"].get<double>() > 0 && j["views"][1]["w"].get<double>() > 0 &&
+               j["truth"][1].size() == 27;
+      },
+      60s);
+  ASSERT_FALSE(s.is_null()) << "the panel wrote no state; see " << (dir / "panel.log");
+  ASSERT_EQ(s["next_marker"], 0);
+  ASSERT_EQ(s["next_camera"], 0);
+  const std::string win = panel_window();
+  ASSERT_FALSE(win.empty()) << "no panel window";
+  // The rigid markers (forehead, nose bridge, eye corners: 0..5) in the order
+  // the panel asks for them, each clicked 2 px right and 1.5 px above its centre,
+  // as a hand on a half-size view does.
+  int clicks = 0;
+  while (true) {
+    const int m = s["next_marker"], c = s["next_camera"];
+    if (m >= 6) break;
+    const json& t = s["truth"][c][m];
+    const auto [x, y] = screen_of(s, c, t["x"].get<double>() + 2.0, t["y"].get<double>() - 1.5);
+    xdotool("mousemove --window " + win + " " + std::to_string(x) + " " + std::to_string(y) +
+            " sleep 0.1 click 1");
+    ++clicks;
+    s = wait_for_state(
+        state, [&](const json& j) { return j["next_marker"] != m || j["next_camera"] != c; }, 5s);
+    ASSERT_TRUE(s["next_marker"] != m || s["next_camera"] != c)
+        << "the click on marker " << m << " camera " << c << " did not place it";
+  }
+  EXPECT_EQ(clicks, 12);
+  // Placed on the markers' centres (not where clicked) and tracked since.
+  std::this_thread::sleep_for(300ms);
+  s = read_state(state);
+  for (int c = 0; c < 2; ++c) {
+    for (int m = 0; m < 6; ++m) {
+      EXPECT_EQ(s["markers"][c][m]["state"], 1) << "camera " << c << " marker " << m;
+      EXPECT_LT(distance_to_truth(s, c, m), 1.0) << "camera " << c << " marker " << m;
+    }
+    for (int m = 7; m < 27; ++m) EXPECT_EQ(s["markers"][c][m]["state"], 0);
+  }
+  // Shift-click places exactly where clicked: the nose tip, 3 px to the right.
+  ASSERT_EQ(s["next_marker"], 6);
+  {
+    const json& t = s["truth"][0][6];
+    const auto [x, y] = screen_of(s, 0, t["x"].get<double>() + 3.0, t["y"].get<double>());
+    xdotool("mousemove --window " + win + " " + std::to_string(x) + " " + std::to_string(y) +
+            " sleep 0.1 keydown shift sleep 0.1 click 1 sleep 0.1 keyup shift");
+  }
+  s = wait_for_state(
+      state, [](const json& j) { return j["markers"][0][6]["state"] == 1; }, 5s);
+  ASSERT_EQ(s["markers"][0][6]["state"], 1);
+  EXPECT_GT(distance_to_truth(s, 0, 6), 1.5);
+  // Dragging it onto the marker corrects it (and finds the centre again).
+  {
+    const json& mk = s["markers"][0][6];
+    const json& t = s["truth"][0][6];
+    const auto [x0, y0] = screen_of(s, 0, mk["x"].get<double>(), mk["y"].get<double>());
+    const auto [x1, y1] = screen_of(s, 0, t["x"].get<double>(), t["y"].get<double>());
+    xdotool("mousemove --window " + win + " " + std::to_string(x0) + " " + std::to_string(y0) +
+            " sleep 0.1 mousedown 1 sleep 0.1 mousemove --window " + win + " " +
+            std::to_string((x0 + x1) / 2 + 4) + " " + std::to_string(y0 + 4) +
+            " sleep 0.1 mousemove --window " + win + " " + std::to_string(x1) + " " +
+            std::to_string(y1) + " sleep 0.1 mouseup 1");
+  }
+  s = wait_for_state(
+      state, [](const json& j) { return distance_to_truth(j, 0, 6) < 1.0; }, 5s);
+  EXPECT_LT(distance_to_truth(s, 0, 6), 1.0);
+  EXPECT_EQ(s["next_marker"], 6);  // the right view's nose tip is next
+  EXPECT_EQ(s["next_camera"], 1);
+  panel.kill(SIGTERM);
+  EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
+}
+
+TEST(Panel, RKeyRecordsTheNextScriptedTake) {
+  REQUIRE_DISPLAY();
+  if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (./run.sh installs it)";
+  ASSERT_TRUE(screen_fits_panel())
+      << "the X screen is smaller than the panel's 1600x900 window: run the tests with "
+         "./run.sh test (Xvfb at 1920x1080)";
+  const auto dir = test::fresh_temp_dir("panel-record");
+  const auto state = dir / "state.json";
+  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--state", state.string(),
+                            "--session", (dir / "session").string()},
+                           (dir / "panel.log").string());
+  json s = wait_for_state(
+      state, [](const json& j) { return j["markers_ready"].get<bool>(); }, 60s);
+  ASSERT_TRUE(s["markers_ready"].get<bool>()) << "see " << (dir / "panel.log");
+  ASSERT_TRUE(s["takes"].empty());
+  // The window has the keyboard once the mouse is over it.
+  const std::string win = panel_window();
+  ASSERT_FALSE(win.empty()) << "no panel window";
+  xdotool("mousemove --window " + win +
+          " 800 450 sleep 0.2 key r");  // even while the demo model is built
+  s = wait_for_state(
+      state, [](const json& j) { return j["job"] == "recording a take"; }, 60s);
+  EXPECT_EQ(s["job"], "recording a take");
+  // The simulated speaker says the script in turn: the take starts with the
+  // first sentence (within a cycle of the script) and ends after it.
+  s = wait_for_state(
+      state, [](const json& j) { return j["takes"].size() == 1 && j["job"] == ""; }, 90s);
+  ASSERT_EQ(s["takes"].size(), 1u) << "see " << (dir / "panel.log");
+  const json& t = s["takes"][0];
+  EXPECT_EQ(t["status"], "complete");
+  EXPECT_GT(t["frames"][0].get<int>(), 60);
+  EXPECT_EQ(t["frames"][0], t["frames"][1]);
+  const auto take_dir = dir / "session" / "takes" / t["id"].get<std::string>();
+  for (const char* f : {"take.json", "cam0.mkv", "cam1.mkv", "audio.wav", "slots.csv", "gaps.csv"})
+    EXPECT_TRUE(std::filesystem::exists(take_dir / f)) << f;
+  const auto r =
+      test::run_command(test::speechface_binary().string() + " inspect " + take_dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("complete"), std::string::npos) << r.out;
+  panel.kill(SIGTERM);
+  EXPECT_EQ(panel.wait(), 0);
+}
+
+}  // namespace
+}  // namespace speechface
