@@ -66,7 +66,7 @@ case "$cmd" in
     with_display ctest --output-on-failure -j "$jobs" --timeout 900 "$@" ;;
   bench)
     install_missing; configure_and_build
-    for b in "$build"/tests/bench/bench_*; do [ -x "$b" ] && "$b" "$@"; done ;;
+    for b in "$build"/tests/bench/bench_*; do [ -x "$b" ] && with_display "$b" "$@"; done ;;
   build)
     install_missing; configure_and_build ;;
   *)

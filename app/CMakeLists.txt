@@ -33,6 +33,7 @@ add_library(speechface_app STATIC
   src/live_session_panel.cpp
   src/model_building.cpp
   src/panel_app.cpp
+  src/panel_window.cpp
   src/cmd_train.cpp
   src/evaluation_report.cpp
   src/model_options.cpp

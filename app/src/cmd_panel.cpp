@@ -24,6 +24,8 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_option("--speaker", o.live.speaker, "Speaker's name")->capture_default_str();
   c->add_flag("--pace-mic", o.live.pace_microphone,
               "Keep real time for an ALSA device that runs faster");
+  c->add_flag("--causal", o.live.causal,
+              "Live lip-sync without look-ahead (the delay line's past only): less latency");
   c->add_option("--state", o.state_file,
                 "Write the panel's state as JSON here, ten times a second");
   c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));

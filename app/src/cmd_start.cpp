@@ -20,6 +20,7 @@
 #include "commands.h"
 #include "corpus_evaluation.h"
 #include "panel_app.h"
+#include "panel_window.h"
 
 namespace speechface::app {
 namespace {

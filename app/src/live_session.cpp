@@ -41,6 +41,7 @@ void to_rgb(const capture::Image& img, std::vector<uint8_t>& rgb) {
 LiveSession::LiveSession(const LiveOptions& options)
     : options_(options), markers_(vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv"))) {
   std::filesystem::create_directories(options_.session_dir);
+  causal_ = options_.causal;
   script_ = capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"));
   // §4: the sentences repeated five times, in a new random order each time.
   std::mt19937 rng(7);

@@ -34,6 +34,7 @@ struct LiveOptions {
   bool place_markers_from_simulation = true;  // on the simulated rig, at start
   bool live_on_start = true;                  // start lip-sync as soon as a model is there
   bool pace_microphone = false;
+  bool causal = false;  // live lip-sync without look-ahead from the start
 };
 
 class LiveSession {

@@ -24,9 +24,6 @@ struct PanelAppOptions {
 // ~/speechface-session: where the panel keeps takes, corpus and models.
 std::filesystem::path default_session_dir();
 
-// True when a window can be opened here (an X or Wayland display answers).
-bool display_available();
-
 // Returns the process exit code.
 int run_panel(const PanelAppOptions& options);
 

@@ -1,0 +1,153 @@
+#include "panel_window.h"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE  // epoxy provides the GL declarations
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <csignal>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace speechface::app {
+namespace {
+
+std::string glfw_error;
+volatile std::sig_atomic_t g_stop = 0;  // Ctrl-C or SIGTERM: close as the window's button does
+
+// ImGui 1.86 reads key state once a frame: a key pressed and released between
+// two frames (a quick tap, or xdotool) would never be seen. Such releases wait
+// until the frame that saw the press has been drawn.
+std::vector<int> g_pressed_this_frame;
+std::vector<std::array<int, 4>> g_deferred_releases;
+
+void key_callback(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  const bool seen_pressed = std::find(g_pressed_this_frame.begin(), g_pressed_this_frame.end(),
+                                      key) != g_pressed_this_frame.end();
+  if (action == GLFW_RELEASE && seen_pressed) {
+    g_deferred_releases.push_back({key, scancode, action, mods});
+    return;
+  }
+  if (action == GLFW_PRESS) g_pressed_this_frame.push_back(key);
+  ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+}
+
+}  // namespace
+
+bool display_available() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  if ((!x || !*x) && (!wl || !*wl)) return false;
+  glfwSetErrorCallback([](int, const char* m) { glfw_error = m; });
+  if (!glfwInit()) return false;
+  glfwTerminate();
+  return true;
+}
+
+PanelWindow::PanelWindow(int width, int height, const char* title) {
+  glfwSetErrorCallback([](int, const char* m) { glfw_error = m; });
+  if (!glfwInit()) {
+    throw std::runtime_error("cannot open a window (" + glfw_error +
+                             "): the panel needs a display; on a headless machine use xvfb-run");
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw std::runtime_error("cannot create an OpenGL 3.3 window (" + glfw_error +
+                             "): update the graphics driver, or use Mesa's (libgl1-mesa-dri)");
+  }
+  glfwSetWindowPos(window_, 0, 0);
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  glfwSetKeyCallback(window_, key_callback);  // in front of the backend's
+  ImGui_ImplOpenGL3_Init("#version 330");
+  g_stop = 0;
+  std::signal(SIGINT, [](int) { g_stop = 1; });
+  std::signal(SIGTERM, [](int) { g_stop = 1; });
+  frame_start_ = std::chrono::steady_clock::now();
+}
+
+PanelWindow::~PanelWindow() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+bool PanelWindow::should_close() const {
+  return g_stop || glfwWindowShouldClose(window_);
+}
+
+void PanelWindow::poll() {
+  glfwPollEvents();
+}
+
+void PanelWindow::new_frame() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  g_pressed_this_frame.clear();
+}
+
+void PanelWindow::render() {
+  ImGui::Render();
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  glViewport(0, 0, w, h);
+  glClearColor(0.08f, 0.08f, 0.1f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+render::RgbImage PanelWindow::read_back() const {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  render::RgbImage img;
+  img.width = w;
+  img.height = h;
+  img.pixels.resize(static_cast<size_t>(w) * h * 3);
+  std::vector<uint8_t> flipped(img.pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, flipped.data());
+  const size_t row = static_cast<size_t>(w) * 3;
+  for (int y = 0; y < h; ++y)
+    std::copy_n(flipped.data() + static_cast<size_t>(h - 1 - y) * row, row,
+                img.pixels.data() + static_cast<size_t>(y) * row);
+  return img;
+}
+
+void PanelWindow::present() {
+  glfwSwapBuffers(window_);
+  for (const auto& [key, scancode, action, mods] : g_deferred_releases)
+    ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
+  g_deferred_releases.clear();
+}
+
+void PanelWindow::pace() {
+  const auto budget = std::chrono::microseconds(16667);
+  const auto spent = std::chrono::steady_clock::now() - frame_start_;
+  if (spent < budget) std::this_thread::sleep_for(budget - spent);
+  frame_start_ = std::chrono::steady_clock::now();
+}
+
+}  // namespace speechface::app

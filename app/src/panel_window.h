@@ -1,0 +1,43 @@
+// The panel's window: GLFW + OpenGL 3.3 core + Dear ImGui on the calling
+// (main) thread, paced to 60 frames a second, closed by its close button,
+// Ctrl-C or SIGTERM. A frame: poll(), draw GL and ImGui between new_frame()
+// and render(), then present() and pace().
+#pragma once
+
+#include <chrono>
+
+#include "render/offscreen.h"
+
+struct GLFWwindow;
+
+namespace speechface::app {
+
+class PanelWindow {
+ public:
+  // Throws with what to do when there is no display or no OpenGL 3.3.
+  PanelWindow(int width, int height, const char* title);
+  ~PanelWindow();
+  PanelWindow(const PanelWindow&) = delete;
+  PanelWindow& operator=(const PanelWindow&) = delete;
+
+  bool should_close() const;
+  void poll();
+  void new_frame();  // ImGui's
+  // Renders ImGui over a cleared back buffer.
+  void render();
+  // The back buffer as it will be shown (after render()).
+  render::RgbImage read_back() const;
+  void present();  // swaps
+  // Sleeps out the rest of the 1/60 s frame when swapping does not wait for
+  // the display (a virtual framebuffer).
+  void pace();
+
+ private:
+  GLFWwindow* window_ = nullptr;
+  std::chrono::steady_clock::time_point frame_start_;
+};
+
+// True when a window can be opened here (an X or Wayland display answers).
+bool display_available();
+
+}  // namespace speechface::app

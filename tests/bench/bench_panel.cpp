@@ -1,0 +1,97 @@
+// The operator panel live (issue 6): frame time of the whole panel on the
+// simulated rig (cameras, tracking, live lip-sync, the face) against an empty
+// Dear ImGui frame in the same window setup and the same 60 fps pacing (ratio
+// 1.0: the panel keeps 60 fps), and the live lip-sync latency, paper mode and
+// causal, against its look-ahead (the part no implementation can avoid).
+// Needs a display (./run.sh bench uses Xvfb when there is none).
+#include <benchmark/benchmark.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "bench_ratio.h"
+#include "panel_app.h"
+#include "panel_window.h"
+
+namespace speechface::app {
+namespace {
+
+constexpr int kFrames = 600;  // 10 s at 60 fps
+
+void BM_Panel_SimulatedRig_Live(benchmark::State& state) {
+  if (!display_available()) return state.SkipWithError("no display: run under xvfb-run");
+  const bool causal = state.range(0) != 0;
+  const auto dir = std::filesystem::temp_directory_path() / "speechface-bench-panel";
+  nlohmann::json s;
+  for (auto _ : state) {
+    PanelAppOptions o;
+    o.live.session_dir = dir;
+    o.live.causal = causal;
+    o.frames = kFrames;
+    o.wait_for_model = true;
+    o.state_file = (dir / "state.json").string();
+    run_panel(o);
+    // Per frame: the panel's own frame rate over its last second (the run's
+    // wall time would include starting the devices and the model).
+    s = nlohmann::json::parse(std::ifstream(o.state_file));
+    const double frame_s = 1.0 / s["ui_fps"].get<double>();
+    state.SetIterationTime(frame_s);
+  }
+  state.counters["fps"] = s["ui_fps"].get<double>();
+  state.counters["face_ms"] = s["frame_ms"]["face"].get<double>();
+  state.counters["ui_ms"] = s["frame_ms"]["ui"].get<double>();
+  state.counters["swap_ms"] = s["frame_ms"]["swap"].get<double>();
+  state.counters["latency_ms"] = s["latency_ms"].get<double>();
+  state.counters["latency_p95_ms"] = s["latency_p95_ms"].get<double>();
+  state.counters["lookahead_ms"] = s["lookahead_ms"].get<double>();
+  state.counters["latency_over_lookahead_ms"] =
+      s["latency_ms"].get<double>() - s["lookahead_ms"].get<double>();
+}
+BENCHMARK(BM_Panel_SimulatedRig_Live)
+    ->ArgName("causal")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_Baseline_EmptyImGuiFrame(benchmark::State& state) {
+  if (!display_available()) return state.SkipWithError("no display: run under xvfb-run");
+  PanelWindow window(1600, 900, "speechface baseline");
+  int frames = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    window.poll();
+    window.new_frame();
+    ImGui::Begin("empty");
+    ImGui::Text("frame %d", frames++);
+    ImGui::End();
+    window.render();
+    window.present();
+    window.pace();
+    const auto t1 = std::chrono::steady_clock::now();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    t0 = t1;
+  }
+}
+BENCHMARK(BM_Baseline_EmptyImGuiFrame)
+    ->Iterations(kFrames / 2)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+const bool kRatios = [] {
+  bench::report_ratio("panel frame (paper mode) / empty ImGui frame",
+                      "BM_Panel_SimulatedRig_Live/causal:0/iterations:1/manual_time",
+                      "BM_Baseline_EmptyImGuiFrame/iterations:300/manual_time",
+                      "1.0 (60 fps with everything live)");
+  bench::report_ratio("panel frame (causal mode) / empty ImGui frame",
+                      "BM_Panel_SimulatedRig_Live/causal:1/iterations:1/manual_time",
+                      "BM_Baseline_EmptyImGuiFrame/iterations:300/manual_time",
+                      "1.0 (60 fps with everything live)");
+  return true;
+}();
+
+}  // namespace
+}  // namespace speechface::app
