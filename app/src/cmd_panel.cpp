@@ -17,6 +17,7 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_option("--camera", o.live.cameras,
                 "Cameras (default: the simulated rig, virtual:0 virtual:1)")
       ->expected(1, 2);
+  c->add_flag("--sim", o.simulated_rig, "The simulated rig, whatever --camera and --mic say");
   c->add_option("--mic", o.live.microphone, "Microphone: virtual, alsa:<pcm> or none")
       ->capture_default_str();
   c->add_option("--session", o.live.session_dir,
@@ -29,6 +30,16 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_option("--state", o.state_file,
                 "Write the panel's state as JSON here, ten times a second");
   c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));
+}
+
+// What the options mean together.
+void settle(PanelAppOptions& o, const std::filesystem::path& default_session) {
+  if (o.simulated_rig) {
+    o.live.cameras = {"virtual:0", "virtual:1"};
+    o.live.microphone = "virtual";
+  }
+  if (o.live.session_dir.empty()) o.live.session_dir = default_session;
+  o.height = o.width * 9 / 16;
 }
 
 }  // namespace
@@ -45,12 +56,12 @@ void register_panel(CLI::App& app) {
       "--no-sim-markers", [o](int64_t) { o->live.place_markers_from_simulation = false; },
       "On the simulated rig, leave the markers for the operator to click");
   c->callback([o] {
-    if (o->live.session_dir.empty()) o->live.session_dir = default_session_dir();
-    o->height = o->width * 9 / 16;
+    settle(*o, default_session_dir());
     if (const int r = run_panel(*o)) std::exit(r);
   });
 
   auto d = std::make_shared<PanelAppOptions>();
+  d->frames = 300;
   CLI::App* demo =
       app.add_subcommand("demo",
                          "The panel on the simulated rig for a number of frames, then a screenshot "
@@ -65,10 +76,7 @@ void register_panel(CLI::App& app) {
       "--no-sim-markers", [d](int64_t) { d->live.place_markers_from_simulation = false; },
       "Leave the markers for clicking");
   demo->callback([d] {
-    if (d->frames <= 0) d->frames = 300;
-    if (d->live.session_dir.empty())
-      d->live.session_dir = std::filesystem::temp_directory_path() / "speechface-demo-session";
-    d->height = d->width * 9 / 16;
+    settle(*d, std::filesystem::temp_directory_path() / "speechface-demo-session");
     d->wait_for_model = true;
     if (const int r = run_panel(*d)) std::exit(r);
   });

@@ -69,6 +69,7 @@ void run_record(const RecordArgs& a) {
   settings.pixel_format = a.pixel_format;
   SimulationOptions sim;
   sim.pace_microphone = a.pace_mic;
+  sim.seed = static_cast<unsigned>(a.repetition);  // each repetition said a little differently
   sim.sentences = a.sentence.empty()
                       ? capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"))
                       : std::vector<std::string>{a.sentence};

@@ -18,6 +18,7 @@ struct PanelAppOptions {
   std::string state_file;  // JSON of the panel's state, written ten times a second and at the end
   int width = 1600;
   int height = 900;
+  bool simulated_rig = false;   // --sim: the virtual devices, whatever else was asked for
   bool wait_for_model = false;  // start counting frames once the lip-sync model is live
 };
 
