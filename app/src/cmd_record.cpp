@@ -32,7 +32,6 @@ struct RecordArgs {
   int repetition = 1;
   std::string calib;
   double fps = 60;
-  bool fast = false;
   bool pace_mic = false;
   std::string codec = "ffvhuff";
   std::string pixel_format;
@@ -65,7 +64,6 @@ std::string utc_now() {
 void run_record(const RecordArgs& a) {
   capture::CameraSettings settings;
   settings.fps = a.fps;
-  settings.realtime = !a.fast;
   settings.pixel_format = a.pixel_format;
   SimulationOptions sim;
   sim.pace_microphone = a.pace_mic;
@@ -153,7 +151,6 @@ void register_record(CLI::App& app) {
   c->add_option("--fps", args->fps, "Frame rate (§3: 60)")
       ->check(CLI::Range(1.0, 240.0))
       ->capture_default_str();
-  c->add_flag("--fast", args->fast, "Virtual and replay devices as fast as possible (tests)");
   c->add_flag("--pace-mic", args->pace_mic,
               "Keep real time for an ALSA device that runs faster (the null or file plugin)");
   c->add_option("--codec", args->codec,

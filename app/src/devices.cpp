@@ -39,7 +39,8 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
     if (!d.speaker) {
       if (sim.sentences.empty())
         throw std::invalid_argument("the simulated speaker has no sentences");
-      d.speaker = std::make_shared<audio::SpeakerTimeline>(sim.sentences, 0.8, sim.seed);
+      d.speaker =
+          std::make_shared<audio::SpeakerTimeline>(sim.sentences, 0.8, sim.seed, sim.cycles);
     }
   };
   for (const std::string& spec : cameras) {

@@ -27,6 +27,7 @@ struct SimulationOptions {
   bool head_motion = true;             // gentle sway, as a speaker without a head-rest
   bool colour = true;
   unsigned seed = 1;
+  int cycles = 1;                // times round the script before it repeats exactly
   bool pace_microphone = false;  // ALSA devices faster than real time (null/file plugins)
 };
 

@@ -54,6 +54,7 @@ LiveSession::LiveSession(const LiveOptions& options)
   speaker_ = options_.speaker;
   SimulationOptions sim;
   sim.sentences = script_;
+  sim.cycles = 5;  // each repetition of a sentence said differently, as a person would
   sim.pace_microphone = options_.pace_microphone;
   capture::CameraSettings settings;
   devices_ = open_devices(options_.cameras, options_.microphone, settings, sim);

@@ -11,9 +11,11 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -96,8 +98,10 @@ class LiveSession {
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];
   std::vector<vision::Vec2> truth_[2];
-  bool recording_queued_ = false;  // a take waits in the job queue  // the simulated rig's marker
-                                   // pixels in those pictures
+  bool recording_queued_ = false;  // a take waits in the job queue
+  std::map<int, std::set<int>>
+      sim_cycles_used_;  // sentence → sayings recorded (simulated rig)  // the simulated rig's
+                         // marker pixels in those pictures
   std::optional<vision::LipParameters> measured_;
   capture::Image latest_[2];  // for chessboard capture and init files
   // audio / lip-sync

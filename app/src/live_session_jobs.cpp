@@ -72,16 +72,28 @@ void LiveSession::record_take() {
   info.calibration_file = "calibration.yml";
   int64_t max_slots = -1;
   if (devices_.rig) {
-    // The simulated speaker says the script in order, each sentence after a
-    // pause: wait for this sentence, with half a second of neutral face before it.
+    // The simulated speaker says the script round and round, each time a little
+    // differently: wait for the next saying of this sentence not recorded yet
+    // (any, once all are), with half a second of neutral face before it.
     const audio::SpeakerTimeline& t = *devices_.speaker;
-    const auto& s = t.sentences()[static_cast<size_t>(sentence)];
     const int64_t len = t.length_samples();
     const int64_t epoch = devices_.sim_epoch->load();
     const int64_t now = (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL;
     const int64_t lead = 8000, tail = 4800;
-    int64_t start = s.first_sample - lead;
-    while (start < now + 1600) start += len;
+    const audio::TimelineSentence* chosen = nullptr;
+    int64_t start = 0;
+    for (const bool fresh_only : {true, false}) {
+      for (const auto& e : t.sentences()) {
+        if (e.sentence != sentence || (fresh_only && sim_cycles_used_[sentence].count(e.cycle)))
+          continue;
+        int64_t s0 = e.first_sample - lead;
+        while (s0 < now + 1600) s0 += len;
+        if (!chosen || s0 < start) chosen = &e, start = s0;
+      }
+      if (chosen) break;
+    }
+    sim_cycles_used_[sentence].insert(chosen->cycle);  // the job thread's alone
+    const auto& s = *chosen;
     log("waiting for the speaker to start \"" + info.sentence + "\"");
     while (running_ && (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL < start) {
       std::this_thread::sleep_for(5ms);

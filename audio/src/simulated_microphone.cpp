@@ -8,18 +8,24 @@
 namespace speechface::audio {
 
 SpeakerTimeline::SpeakerTimeline(const std::vector<std::string>& sentences, double pause_s,
-                                 unsigned seed) {
+                                 unsigned seed, int cycles) {
   if (sentences.empty())
     throw std::invalid_argument("the simulated speaker needs sentences to say");
+  if (cycles < 1)
+    throw std::invalid_argument("the simulated speaker says the script at least once");
   const auto pause = static_cast<int64_t>(pause_s * 16000);
   int r = 1;
-  for (const auto& text : sentences) {
-    TimelineSentence s;
-    s.text = text;
-    s.first_sample = length_ + pause;
-    s.take = simulate_take(text, repetition_style(r++, seed));
-    length_ = s.first_sample + static_cast<int64_t>(s.take.audio.size());
-    sentences_.push_back(std::move(s));
+  for (int c = 0; c < cycles; ++c) {
+    for (size_t i = 0; i < sentences.size(); ++i) {
+      TimelineSentence s;
+      s.text = sentences[i];
+      s.sentence = static_cast<int>(i);
+      s.cycle = c;
+      s.first_sample = length_ + pause;
+      s.take = simulate_take(s.text, repetition_style(r++, seed));
+      length_ = s.first_sample + static_cast<int64_t>(s.take.audio.size());
+      sentences_.push_back(std::move(s));
+    }
   }
 }
 

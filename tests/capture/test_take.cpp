@@ -9,6 +9,7 @@
 #include <random>
 #include <thread>
 
+#include "capture/replay_camera.h"
 #include "capture/take.h"
 #include "test_paths.h"
 
@@ -114,6 +115,60 @@ std::string open_error(const std::filesystem::path& dir) {
     return e.what();
   }
   return "";
+}
+
+TEST(Replay, AsFastAsPossibleGivesEveryFrameExactly) {
+  const auto dir = test::fresh_temp_dir("replay-fast") / "t";
+  write_take(dir, PixelFormat::kMono8, 20);
+  CameraSettings fast;
+  fast.realtime = false;
+  for (int c = 0; c < 2; ++c) {
+    ReplayCamera cam(dir, c, fast);
+    cam.start();
+    EXPECT_EQ(cam.description().width, 64);
+    EXPECT_EQ(cam.description().id, "replay:" + dir.string() + ":" + std::to_string(c));
+    Frame f;
+    int n = 0;
+    GrabStatus st;
+    while ((st = cam.grab(f, 100)) == GrabStatus::kFrame) {
+      const Frame want = frame_of(c, static_cast<uint64_t>(n), PixelFormat::kMono8,
+                                  static_cast<unsigned>(n * 2 + c));
+      EXPECT_EQ(f.image.pixels, want.image.pixels) << "camera " << c << " frame " << n;
+      EXPECT_EQ(f.info.sequence, static_cast<uint64_t>(n));
+      EXPECT_EQ(f.info.device_t_ns, want.info.t_ns);  // the recorded capture time
+      ++n;
+    }
+    EXPECT_EQ(st, GrabStatus::kEnded);
+    EXPECT_EQ(n, 20);
+    EXPECT_EQ(cam.counters().completed, 20u);
+  }
+}
+
+TEST(Replay, AtItsOwnTimingKeepsTheRecordedSpacing) {
+  const auto dir = test::fresh_temp_dir("replay-timed") / "t";
+  write_take(dir, PixelFormat::kMono8, 12);
+  ReplayCamera cam(dir, 0, CameraSettings{});
+  cam.start();
+  Frame f;
+  std::vector<int64_t> t;
+  while (cam.grab(f, 100) == GrabStatus::kFrame) t.push_back(f.info.t_ns);
+  ASSERT_EQ(t.size(), 12u);
+  // 11 recorded intervals of 1/60 s: the replay takes at least that long.
+  EXPECT_GE(t.back() - t.front(), 11 * 16'666'667 - 1'000'000);
+}
+
+TEST(Replay, AMissingTakeOrCameraIsAClearError) {
+  const auto dir = test::fresh_temp_dir("replay-bad");
+  ReplayCamera none(dir / "nope", 0, CameraSettings{});
+  EXPECT_THROW(none.start(), std::runtime_error);
+  write_take(dir / "t", PixelFormat::kMono8, 2);
+  ReplayCamera third(dir / "t", 2, CameraSettings{});
+  try {
+    third.start();
+    ADD_FAILURE() << "camera 2 of a two-camera take opened";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("has no camera 2"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TakeDamage, BrokenFilesGetClearErrors) {

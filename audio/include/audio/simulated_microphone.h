@@ -21,15 +21,19 @@ namespace speechface::audio {
 
 struct TimelineSentence {
   std::string text;
+  int sentence = 0;          // its index in the script
+  int cycle = 0;             // which time round the script
   int64_t first_sample = 0;  // where it starts in the timeline
   SimulatedTake take;
 };
 
 class SpeakerTimeline {
  public:
-  // Speaks each sentence once, `pause_s` of silence before each one.
+  // Speaks the script `cycles` times, `pause_s` of silence before each
+  // sentence; every saying of a sentence a little different (rate, pitch,
+  // articulation: repetition_style), as a speaker's repetitions are.
   SpeakerTimeline(const std::vector<std::string>& sentences, double pause_s = 0.8,
-                  unsigned seed = 1);
+                  unsigned seed = 1, int cycles = 1);
 
   int sample_rate_hz() const { return 16000; }
   int64_t length_samples() const { return length_; }
@@ -39,6 +43,7 @@ class SpeakerTimeline {
   std::array<double, 4> lips_at(double t_s) const;
   // The sentence being spoken at t_s, or "" in a pause.
   std::string sentence_at(double t_s) const;
+  // Every saying, in timeline order: cycle by cycle, the script in order.
   const std::vector<TimelineSentence>& sentences() const { return sentences_; }
 
  private:
