@@ -38,7 +38,12 @@ GrabStatus ReplayCamera::grab(Frame& out, int timeout_ms) {
     error_ = e.what();
     return GrabStatus::kError;
   }
-  if (first_recorded_t_ < 0) first_recorded_t_ = rec.t_ns;
+  if (first_recorded_t_ < 0) {
+    // The clock starts at the first frame delivered, not at start(): opening and decoding
+    // the first frame takes time that must not eat into the recorded spacing.
+    first_recorded_t_ = rec.t_ns;
+    start_ns_ = monotonic_ns();
+  }
   const int64_t offset = rec.t_ns - first_recorded_t_;
   if (settings_.realtime) {
     const int64_t due = start_ns_ + offset;
