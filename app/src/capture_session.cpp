@@ -175,6 +175,7 @@ void CaptureSession::sync_loop() {
       }
     }
     if (!open) open = &ring_->begin_write();
+    const int64_t slot_index = assembler.slots_made();  // the slot being filled
     bool consumed[2] = {false, false};
     const auto step = assembler.step(front, consumed, *open, gaps, capture::monotonic_ns());
     for (size_t c = 0; c < cameras_.size(); ++c) {
@@ -212,7 +213,7 @@ void CaptureSession::sync_loop() {
     }
     if (!gaps.empty()) {
       std::lock_guard lock(gaps_mutex_);
-      gaps_.insert(gaps_.end(), gaps.begin(), gaps.end());
+      for (capture::Gap& g : gaps) gaps_.emplace_back(slot_index, std::move(g));
       gaps.clear();
     }
     if (!busy) std::this_thread::sleep_for(1ms);
@@ -223,30 +224,45 @@ void CaptureSession::recorder_loop(int64_t first_slot) {
   capture::AvRing::Reader reader{first_slot, 0};
   capture::AvSlot slot = prototype_;
   uint64_t dropped_seen = 0;
-  while (reader.next < record_until_.load()) {
-    if (!running_ && reader.next >= ring_->written()) break;
-    std::vector<capture::Gap> gaps;
+  // The gaps the sync thread found in the take's own slots: frames a camera
+  // dropped before the first slot are found in it but precede it, and nothing
+  // past the last slot belongs (but a device that ended it does).
+  const auto take_gaps = [&] {
+    std::vector<std::pair<int64_t, capture::Gap>> found;
     {
       std::lock_guard lock(gaps_mutex_);
-      gaps.swap(gaps_);
+      found.swap(gaps_);
     }
-    try {
-      if (!gaps.empty()) take_->write_gaps(gaps);
+    std::vector<capture::Gap> gaps;
+    const int64_t until = record_until_.load();
+    for (auto& [index, g] : found) {
+      const bool before =
+          index < first_slot || (index == first_slot && g.kind == capture::GapKind::kCameraFrames);
+      const bool after =
+          index > until || (index == until && g.kind != capture::GapKind::kDeviceEnded);
+      if (!before && !after) gaps.push_back(std::move(g));
+    }
+    return gaps;
+  };
+  try {
+    while (reader.next < record_until_.load()) {
+      if (!running_ && reader.next >= ring_->written()) break;
+      if (const auto gaps = take_gaps(); !gaps.empty()) take_->write_gaps(gaps);
       if (ring_->read(reader, slot)) {
         take_->write(slot, reader.dropped - dropped_seen);
         dropped_seen = reader.dropped;
         recorded_slots_ = take_->slots_written();
         continue;
       }
-    } catch (const std::exception& e) {
-      // A write error (a full disk): stop this take cleanly; what is written stays valid.
-      std::lock_guard lock(status_mutex_);
-      recording_error_ = e.what();
-      recording_ = false;
-      record_until_ = 0;
-      return;
+      std::this_thread::sleep_for(2ms);
     }
-    std::this_thread::sleep_for(2ms);
+    if (const auto gaps = take_gaps(); !gaps.empty()) take_->write_gaps(gaps);
+  } catch (const std::exception& e) {
+    // A write error (a full disk): stop this take cleanly; what is written stays valid.
+    std::lock_guard lock(status_mutex_);
+    recording_error_ = e.what();
+    recording_ = false;
+    record_until_ = 0;
   }
 }
 

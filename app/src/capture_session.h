@@ -115,7 +115,9 @@ class CaptureSession {
 
   // Gaps found by the sync thread, handed to the recorder.
   mutable std::mutex gaps_mutex_;
-  std::vector<capture::Gap> gaps_;
+  // Gaps found by the sync thread, each with the index of the slot it was
+  // found in, so the recorder keeps exactly those of the take's slots.
+  std::vector<std::pair<int64_t, capture::Gap>> gaps_;
 
   std::thread recorder_;
   std::atomic<bool> recording_{false};

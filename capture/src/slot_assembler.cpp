@@ -93,6 +93,16 @@ SlotAssembler::Step SlotAssembler::step(const Frame* const front[2], bool consum
   for (int c = 0; c < 2; ++c) {
     if (f[c]) last_seen_ns_[c] = now_ns;
   }
+  for (int c = 0; c < 2; ++c) {
+    // Its time's slot has gone out (alone, its partner's): no second slot.
+    if (f[c] && any_without_[c] && f[c]->info.t_ns < without_t_ns_[c] + half_period) {
+      consumed[c] = true;
+      gaps.push_back({GapKind::kLateFrame, c, f[c]->info.t_ns, f[c]->info.t_ns, 1,
+                      "frame " + std::to_string(f[c]->info.sequence) + " of camera " +
+                          std::to_string(c) + " came after its slot had gone out; not kept"});
+      return Step::kConsumedFrames;
+    }
+  }
   bool use[2] = {false, false};
   bool unpaired = false;
   if (f[0] && f[1]) {
@@ -127,6 +137,11 @@ SlotAssembler::Step SlotAssembler::step(const Frame* const front[2], bool consum
     ++n;
   }
   slot.t_ns = t_sum / n;
+  for (int c = 0; c < o_.cameras && c < 2; ++c) {
+    if (use[c]) continue;
+    without_t_ns_[c] = slot.t_ns;
+    any_without_[c] = true;
+  }
   if (unpaired) {
     const int c = use[0] ? 0 : 1;
     gaps.push_back({GapKind::kUnpaired, c, slot.t_ns, slot.t_ns, 1,

@@ -28,14 +28,17 @@ std::string_view to_string(GapKind k) {
       return "device_ended";
     case GapKind::kUnpaired:
       return "unpaired";
+    case GapKind::kLateFrame:
+      return "late_frame";
     default:
       return "invalid";
   }
 }
 
 GapKind parse_gap_kind(std::string_view s) {
-  for (GapKind k : {GapKind::kCameraFrames, GapKind::kIncompleteFrame, GapKind::kAudioSamples,
-                    GapKind::kRingOverrun, GapKind::kDeviceEnded, GapKind::kUnpaired}) {
+  for (GapKind k :
+       {GapKind::kCameraFrames, GapKind::kIncompleteFrame, GapKind::kAudioSamples,
+        GapKind::kRingOverrun, GapKind::kDeviceEnded, GapKind::kUnpaired, GapKind::kLateFrame}) {
     if (to_string(k) == s) return k;
   }
   return GapKind::kInvalid;
@@ -248,7 +251,7 @@ TakeSummary TakeReader::summarize() const {
   for (const Gap& g : s.gaps) {
     if (g.device >= 0 && static_cast<size_t>(g.device) < t.cameras.size() &&
         (g.kind == GapKind::kCameraFrames || g.kind == GapKind::kIncompleteFrame ||
-         g.kind == GapKind::kRingOverrun)) {
+         g.kind == GapKind::kRingOverrun || g.kind == GapKind::kLateFrame)) {
       CameraSummary& c = t.cameras[static_cast<size_t>(g.device)];
       c.missing += g.count;
       c.missing_reasons.push_back(std::to_string(g.count) + " " + std::string(to_string(g.kind)) +
@@ -262,14 +265,19 @@ TakeSummary TakeReader::summarize() const {
   t.slots = static_cast<int64_t>(s.slots.size());
   for (const SlotRecord& r : s.slots) t.pairs += (r.sequence[0] >= 0 && r.sequence[1] >= 0);
   for (const AudioChunkRecord& a : s.chunks) t.audio_samples += a.count;
-  // Drift: least-squares slope of chunk time against sample index, against the nominal rate.
+  // Drift: least-squares slope of slot time against sample index, against the
+  // nominal rate. A slot's audio ends where the slot does (it starts where the
+  // previous one ended, which lies further back after frames were skipped), so
+  // the end sample is the one tied to the slot's time.
   if (s.chunks.size() >= 10) {
     double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const double x0 = static_cast<double>(s.chunks.front().first_sample);
+    const auto end_of = [](const AudioChunkRecord& a) {
+      return static_cast<double>(a.first_sample + a.count);
+    };
+    const double x0 = end_of(s.chunks.front());
     const double y0 = static_cast<double>(s.chunks.front().t_ns);
     for (const AudioChunkRecord& a : s.chunks) {
-      const double x = static_cast<double>(a.first_sample) - x0,
-                   y = static_cast<double>(a.t_ns) - y0;
+      const double x = end_of(a) - x0, y = static_cast<double>(a.t_ns) - y0;
       n += 1;
       sx += x;
       sy += y;

@@ -275,9 +275,16 @@ TEST(GigE, ACameraKilledMidTakeEndsItsStreamWhileTheRestContinues) {
     }
   }
   EXPECT_TRUE(ended) << "the killed camera's end is logged";
-  EXPECT_GE(s.cameras[0].frames, 355);                                // the other camera went on
-  EXPECT_LT(s.cameras[1].frames, 130);                                // the killed one stopped
-  EXPECT_NEAR(static_cast<double>(s.audio_samples), 96000.0, 600.0);  // and so did the audio
+  // The other camera went on; the fake camera itself sometimes stalls for a
+  // few frames under load (Aravis PR #1089), and each one it skips is listed.
+  EXPECT_GE(s.cameras[0].frames, 340);
+  EXPECT_GE(s.cameras[0].frames + s.cameras[0].missing, 359);
+  EXPECT_LT(s.cameras[1].frames, 130);  // the killed one stopped
+  // And so did the audio: all of the take's span (6 s, more where the fake
+  // camera stalled and its slots spread), without a gap.
+  EXPECT_NEAR(static_cast<double>(s.audio_samples), (s.duration_s + 1.0 / 60) * 16000, 600.0);
+  EXPECT_GE(s.audio_samples, 96000 - 600);
+  EXPECT_EQ(s.audio_gaps, 0);
   EXPECT_EQ(s.slots, 360);
 }
 

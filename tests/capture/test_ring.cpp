@@ -230,7 +230,44 @@ TEST(SlotAssembler, AFrameWithoutPartnerGoesOutAloneAndIsLogged) {
   // With camera 0 ended, camera 1's frames go out alone at once.
   a.camera_ended(0);
   x.f[1].info.sequence = 2;
+  x.f[1].info.t_ns = 2 * 16'666'667;
   EXPECT_EQ(a.step(only1, consumed, x.slot, x.gaps, 3), SlotAssembler::Step::kSlot);
+}
+
+TEST(SlotAssembler, AFrameLaterThanItsSlotGetsNoSecondSlotAndIsLogged) {
+  Fixture x;
+  x.o.has_microphone = false;
+  SlotAssembler a(x.o);
+  const int64_t p = 16'666'667;
+  Frame f0, f1;
+  f1.info = {1, 0, 0, -1, FrameStatus::kOk};
+  const Frame* only1[2] = {nullptr, &f1};
+  bool consumed[2];
+  // Camera 0 is starved: camera 1's frame 0 goes out alone after the timeout.
+  ASSERT_EQ(a.step(only1, consumed, x.slot, x.gaps, x.o.unpaired_after_ns + 1),
+            SlotAssembler::Step::kSlot);
+  // Then camera 0's frame 0 comes, with camera 1's frame 1: frame 0 is late.
+  f0.info = {0, 0, 0, -1, FrameStatus::kOk};
+  f1.info = {1, 1, p, -1, FrameStatus::kOk};
+  const Frame* both[2] = {&f0, &f1};
+  const int64_t now = x.o.unpaired_after_ns + 2;
+  ASSERT_EQ(a.step(both, consumed, x.slot, x.gaps, now), SlotAssembler::Step::kConsumedFrames);
+  EXPECT_TRUE(consumed[0]);
+  EXPECT_FALSE(consumed[1]);
+  ASSERT_EQ(x.gaps.size(), 2u);  // the unpaired slot, then the late frame
+  EXPECT_EQ(x.gaps[1].kind, GapKind::kLateFrame);
+  EXPECT_EQ(x.gaps[1].device, 0);
+  // The next frames pair as usual: one slot per frame time.
+  f0.info = {0, 1, p, -1, FrameStatus::kOk};
+  ASSERT_EQ(a.step(both, consumed, x.slot, x.gaps, now), SlotAssembler::Step::kSlot);
+  EXPECT_TRUE(consumed[0] && consumed[1]);
+  EXPECT_TRUE(x.slot.has_frame[0] && x.slot.has_frame[1]);
+  EXPECT_EQ(a.slots_made(), 2);
+  // Host arrival times jitter: frames 6 ms after the last pair are new, not late.
+  f0.info = {0, 2, p + 6'000'000, -1, FrameStatus::kOk};
+  f1.info = {1, 2, p + 6'500'000, -1, FrameStatus::kOk};
+  ASSERT_EQ(a.step(both, consumed, x.slot, x.gaps, now), SlotAssembler::Step::kSlot);
+  EXPECT_EQ(x.gaps.size(), 2u);
 }
 
 TEST(SlotAssembler, LostSamplesAreCountedNeverFilledIn) {

@@ -6,10 +6,12 @@
 // within half a frame period; otherwise the older one goes out alone as an
 // unpaired slot (counted and logged as a gap) once the other camera has shown
 // a later frame, or has shown nothing for `unpaired_after_ns`; with a camera
-// ended, the other's frames go out alone. Audio: slot k's span starts
-// where slot k−1's ended (no sample counted twice or skipped) and ends at the sample of t_k + 1/60
-// s by the audio clock (audio_clock.h); samples of the span that never arrived are counted as lost,
-// never filled in.
+// ended, the other's frames go out alone. A frame that comes after its slot
+// went out alone (more than `unpaired_after_ns` behind its partner) gets no
+// second slot of the same time: it is dropped and logged as a late frame. Audio: slot k's span
+// starts where slot k−1's ended (no sample counted twice or skipped) and ends at the sample of t_k
+// + 1/60 s by the audio clock (audio_clock.h); samples of the span that never arrived are counted
+// as lost, never filled in.
 #pragma once
 
 #include <cstdint>
@@ -64,6 +66,9 @@ class SlotAssembler {
   std::vector<std::pair<int64_t, int64_t>> holes_;  // lost [from, to) in sample indices
   int64_t span_end_ = -1;                           // where the next slot's audio starts
   int64_t next_index_ = 0;
+  // Time of the newest slot that went out without camera c's frame.
+  int64_t without_t_ns_[2] = {0, 0};
+  bool any_without_[2] = {false, false};
   // A slot assembled but waiting for its audio.
   bool pending_ = false;
 };

@@ -61,6 +61,7 @@ enum class GapKind : int {
   kRingOverrun = 4,      // slots the recorder could not keep up with
   kDeviceEnded = 5,      // a device stopped delivering
   kUnpaired = 6,         // a frame without a partner from the other camera
+  kLateFrame = 7,        // a frame that came after its slot had gone out without it; not kept
 };
 std::string_view to_string(GapKind k);
 GapKind parse_gap_kind(std::string_view s);
