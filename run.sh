@@ -5,6 +5,7 @@
 #   ./run.sh test       install what is missing, build, run the whole test suite
 #   ./run.sh bench      install what is missing, build, run the benchmarks (tests/bench)
 #   ./run.sh build      install what is missing and build only
+#   ./run.sh loop [DIR] install, build, then record -> track -> evaluate on the simulated rig
 #
 # Debian 12. Installs its packages with apt-get (as root, or through sudo).
 set -euo pipefail
@@ -69,6 +70,9 @@ case "$cmd" in
     for b in "$build"/tests/bench/bench_*; do [ -x "$b" ] && with_display "$b" "$@"; done ;;
   build)
     install_missing; configure_and_build ;;
+  loop)
+    install_missing; configure_and_build
+    exec "$here/tests/loop/sim_loop.sh" "$build/app/speechface" "${1:-$build/sim-loop}" ;;
   *)
-    echo "usage: ./run.sh [run|test|bench|build] [args...]" >&2; exit 2 ;;
+    echo "usage: ./run.sh [run|test|bench|build|loop] [args...]" >&2; exit 2 ;;
 esac

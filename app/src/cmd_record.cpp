@@ -74,6 +74,7 @@ void run_record(const RecordArgs& a) {
   Devices devices = open_devices(a.cameras, a.mic, settings, sim);
   const auto rig = devices.rig;
   const auto speaker = devices.speaker;
+  const auto sim_epoch = devices.sim_epoch;
   CaptureSession session(std::move(devices.cameras), std::move(devices.microphone));
   session.start();
   // Record once every stream flows in step, as an operator starts on a running preview.
@@ -86,6 +87,25 @@ void run_record(const RecordArgs& a) {
     }
     throw std::runtime_error("the cameras did not start streaming together within 10 s:" + why);
   }
+  g_interrupted = false;
+  std::signal(SIGINT, [](int) { g_interrupted = true; });
+  std::signal(SIGTERM, [](int) { g_interrupted = true; });
+  if (speaker && sim_epoch->load() != 0) {
+    // The simulated speaker says its script round and round: as an operator
+    // waits for the speaker, the take starts half a second before the next
+    // saying of the first sentence, with the face at rest.
+    const auto sample_now = [&] {
+      return (capture::monotonic_ns() - sim_epoch->load()) * speaker->sample_rate_hz() /
+             1'000'000'000LL;
+    };
+    const int64_t start = speaker->next_lead_in(0, speaker->sample_rate_hz() / 2, sample_now());
+    while (!g_interrupted && sample_now() < start)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (g_interrupted) {
+      session.stop();
+      throw std::runtime_error("interrupted while waiting for the speaker: nothing recorded");
+    }
+  }
   capture::TakeInfo info;
   info.speaker = a.speaker;
   info.sentence = a.sentence;
@@ -96,9 +116,6 @@ void run_record(const RecordArgs& a) {
   const auto slots =
       static_cast<int64_t>(std::llround(a.seconds * session.camera_descriptions().front().fps));
   session.start_recording(a.out, info, slots);
-  g_interrupted = false;
-  std::signal(SIGINT, [](int) { g_interrupted = true; });
-  std::signal(SIGTERM, [](int) { g_interrupted = true; });
   std::string stop_reason;
   while (!g_interrupted) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -143,7 +160,8 @@ void register_record(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--out", args->out, "New take directory")->required();
   c->add_option("--sentence", args->sentence,
-                "What the speaker says (and the simulated speaker speaks)");
+                "What the speaker says (and the simulated speaker speaks; on the simulated "
+                "rig the take starts 0.5 s before it)");
   c->add_option("--speaker", args->speaker, "Speaker's name for take.json");
   c->add_option("--repetition", args->repetition, "Repetition number for take.json")
       ->capture_default_str();

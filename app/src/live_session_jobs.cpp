@@ -6,6 +6,7 @@
 #include "assets.h"
 #include "audio/corpus.h"
 #include "audio/evaluation.h"
+#include "image_file.h"
 #include "live_session.h"
 #include "model_building.h"
 #include "vision/marker_init.h"
@@ -76,18 +77,17 @@ void LiveSession::record_take() {
     // differently: wait for the next saying of this sentence not recorded yet
     // (any, once all are), with half a second of neutral face before it.
     const audio::SpeakerTimeline& t = *devices_.speaker;
-    const int64_t len = t.length_samples();
     const int64_t epoch = devices_.sim_epoch->load();
     const int64_t now = (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL;
     const int64_t lead = 8000, tail = 4800;
     const audio::TimelineSentence* chosen = nullptr;
     int64_t start = 0;
     for (const bool fresh_only : {true, false}) {
-      for (const auto& e : t.sentences()) {
+      for (size_t i = 0; i < t.sentences().size(); ++i) {
+        const auto& e = t.sentences()[i];
         if (e.sentence != sentence || (fresh_only && sim_cycles_used_[sentence].count(e.cycle)))
           continue;
-        int64_t s0 = e.first_sample - lead;
-        while (s0 < now + 1600) s0 += len;
+        const int64_t s0 = t.next_lead_in(i, lead, now + 1600);
         if (!chosen || s0 < start) chosen = &e, start = s0;
       }
       if (chosen) break;
@@ -221,7 +221,24 @@ void LiveSession::evaluate() {
              " held-out frames in " + std::to_string(ev.folds) + " folds";
 }
 
-void LiveSession::calibrate() {
+void LiveSession::save_chessboard_pair(const std::array<capture::Image, 2>& pair) {
+  const auto dir = options_.session_dir / "calibration";
+  std::filesystem::create_directories(dir);
+  int n = 0;
+  {
+    std::lock_guard lock(mutex_);
+    n = chessboard_pairs_ + 1;
+  }
+  char name[32];
+  for (int c = 0; c < 2; ++c) {
+    std::snprintf(name, sizeof name, "%s%02d.png", c == 0 ? "left" : "right", n);
+    write_image_png(dir / name, pair[static_cast<size_t>(c)]);
+  }
+  std::lock_guard lock(mutex_);
+  chessboard_pairs_ = n;
+}
+
+void LiveSession::calibrate(const ui::RunCalibration& board) {
   const auto dir = options_.session_dir / "calibration";
   std::vector<std::filesystem::path> left, right;
   if (std::filesystem::exists(dir)) {
@@ -233,7 +250,11 @@ void LiveSession::calibrate() {
   }
   std::sort(left.begin(), left.end());
   std::sort(right.begin(), right.end());
-  const vision::ChessboardReport r = vision::calibrate_from_chessboards(left, right, {});
+  vision::ChessboardOptions o;
+  o.inner_cols = board.inner_cols;
+  o.inner_rows = board.inner_rows;
+  o.square_mm = board.square_mm;
+  const vision::ChessboardReport r = vision::calibrate_from_chessboards(left, right, o);
   r.calibration.save(options_.session_dir / "calibration.yml");
   char summary[256];
   std::snprintf(summary, sizeof summary, "%d pairs: RMS %.3f px, epipolar %.3f px (%zu skipped)",

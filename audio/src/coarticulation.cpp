@@ -1,5 +1,6 @@
 #include "audio/coarticulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -9,6 +10,8 @@ namespace {
 
 //                          v1    v2    v3    v4     α(v1) α(v2) α(v3) α(v4)  θant θcar
 constexpr ArticulatoryTarget kPause{{0, 0, 0, 0}, {0.6f, 0.6f, 0.6f, 0.6f}, 10, 10};
+// Between sentences the face returns to rest: more dominant than a pause within one.
+constexpr ArticulatoryTarget kRest{{0, 0, 0, 0}, {2.0f, 2.0f, 2.0f, 2.0f}, 10, 10};
 constexpr ArticulatoryTarget kBilabial{{-1, 0, 2, 1}, {0.5f, 4.0f, 0.8f, 3.0f}, 14, 16};
 constexpr ArticulatoryTarget kLabiodental{{0, 1.5f, 2, -1}, {0.5f, 3.0f, 0.8f, 3.0f}, 14, 16};
 constexpr ArticulatoryTarget kRounded{{-9, 4, 3, 5}, {3.0f, 1.0f, 1.0f, 1.0f}, 8, 10};
@@ -57,33 +60,45 @@ ArticulatoryTarget articulatory_target(std::string_view p) {
   return kWeak;
 }
 
-Matrix coarticulate(const std::vector<PhonemeEvent>& phonemes, const std::vector<double>& times_s,
-                    const CoarticulationOptions& options) {
-  struct Segment {
-    double centre;
-    ArticulatoryTarget target;
-  };
+std::vector<ArticulatorySegment> articulatory_segments(const std::vector<PhonemeEvent>& phonemes,
+                                                       const CoarticulationOptions& options) {
   std::mt19937 rng(options.seed);
   std::normal_distribution<float> variation(1.0f, static_cast<float>(options.target_variation));
-  std::vector<Segment> segments;
+  std::vector<ArticulatorySegment> segments;
+  segments.reserve(phonemes.size());
   for (const auto& ph : phonemes) {
-    Segment s{0.5 * (ph.start_s + ph.end_s), articulatory_target(ph.phoneme)};
+    ArticulatorySegment s{0.5 * (ph.start_s + ph.end_s), articulatory_target(ph.phoneme)};
     if (options.target_variation > 0) {
       const float scale = std::max(0.3f, variation(rng));
       for (float& v : s.target.target_mm) v *= scale;
     }
     segments.push_back(s);
   }
+  return segments;
+}
+
+ArticulatorySegment pause_segment(double centre_s) {
+  return {centre_s, kRest};
+}
+
+Matrix coarticulate(std::vector<ArticulatorySegment> segments, const std::vector<double>& times_s) {
+  std::sort(segments.begin(), segments.end(),
+            [](const auto& a, const auto& b) { return a.centre_s < b.centre_s; });
+  // Dominance decays at least as exp(-8|dt|) (the smallest θ): beyond 2.5 s a
+  // segment weighs under 2e-9 of its peak and is left out.
+  constexpr double kReach = 2.5;
+  const auto centre_below = [](const ArticulatorySegment& s, double t) { return s.centre_s < t; };
   Matrix out(times_s.size(), kLipParams);
   for (size_t i = 0; i < times_s.size(); ++i) {
     const double t = times_s[i];
     double num[kLipParams] = {0, 0, 0, 0};
     double den[kLipParams] = {0, 0, 0, 0};
-    for (const Segment& s : segments) {
-      const double dt = t - s.centre;
+    auto it = std::lower_bound(segments.begin(), segments.end(), t - kReach, centre_below);
+    for (; it != segments.end() && it->centre_s <= t + kReach; ++it) {
+      const ArticulatorySegment& s = *it;
+      const double dt = t - s.centre_s;
       const double theta = dt < 0 ? s.target.anticipation_per_s : s.target.carryover_per_s;
       const double shape = std::exp(-theta * std::abs(dt));
-      if (shape < 1e-6) continue;
       for (int p = 0; p < kLipParams; ++p) {
         const double d = s.target.dominance[p] * shape;
         num[p] += d * s.target.target_mm[p];
@@ -95,6 +110,11 @@ Matrix coarticulate(const std::vector<PhonemeEvent>& phonemes, const std::vector
     }
   }
   return out;
+}
+
+Matrix coarticulate(const std::vector<PhonemeEvent>& phonemes, const std::vector<double>& times_s,
+                    const CoarticulationOptions& options) {
+  return coarticulate(articulatory_segments(phonemes, options), times_s);
 }
 
 }  // namespace speechface::audio

@@ -27,6 +27,36 @@ SpeakerTimeline::SpeakerTimeline(const std::vector<std::string>& sentences, doub
       sentences_.push_back(std::move(s));
     }
   }
+  length_ += pause;  // and after the last: the timeline starts, and restarts, at rest
+  // The articulation of every saying (with its own variation, as in its take),
+  // placed on the timeline, and the neutral face every 0.1 s of each pause.
+  const double length_s = static_cast<double>(length_) / 16000;
+  std::vector<ArticulatorySegment> segments;
+  double pause_from = 0;
+  int rep = 1;
+  for (const auto& sent : sentences_) {
+    const double start = static_cast<double>(sent.first_sample) / 16000;
+    for (double c = pause_from + 0.05; c < start; c += 0.1) segments.push_back(pause_segment(c));
+    const SpeakerStyle style = repetition_style(rep++, seed);
+    for (ArticulatorySegment a :
+         articulatory_segments(sent.take.phonemes, {style.target_variation, style.seed})) {
+      a.centre_s += start;
+      segments.push_back(a);
+    }
+    pause_from = start + static_cast<double>(sent.take.audio.size()) / 16000;
+  }
+  for (double c = pause_from + 0.05; c < length_s; c += 0.1) segments.push_back(pause_segment(c));
+  // The timeline repeats: what lies near one end also shapes the other.
+  const size_t n = segments.size();
+  for (size_t i = 0; i < n; ++i) {
+    ArticulatorySegment a = segments[i];
+    if (a.centre_s < 3.0) segments.push_back({a.centre_s + length_s, a.target});
+    if (a.centre_s > length_s - 3.0) segments.push_back({a.centre_s - length_s, a.target});
+  }
+  const auto rows = static_cast<size_t>(std::ceil(length_s * kTrajectoryRateHz)) + 1;
+  std::vector<double> times(rows);
+  for (size_t k = 0; k < rows; ++k) times[k] = static_cast<double>(k) / kTrajectoryRateHz;
+  lips_ = coarticulate(std::move(segments), times);
 }
 
 const TimelineSentence* SpeakerTimeline::at(int64_t sample, int64_t* offset) const {
@@ -51,19 +81,21 @@ void SpeakerTimeline::samples(int64_t first, int64_t n, int16_t* out) const {
 }
 
 std::array<double, 4> SpeakerTimeline::lips_at(double t_s) const {
-  int64_t o = 0;
-  const TimelineSentence* s = at(static_cast<int64_t>(std::floor(t_s * 16000)), &o);
-  if (!s) return {0, 0, 0, 0};
-  const SimulatedTake& take = s->take;
-  const double local = static_cast<double>(o) / 16000.0 * kTrajectoryRateHz;
-  const auto k = std::min(static_cast<size_t>(local), take.t_s.size() - 1);
-  const size_t k1 = std::min(k + 1, take.t_s.size() - 1);
+  const double length_s = static_cast<double>(length_) / 16000;
+  const double t = t_s - std::floor(t_s / length_s) * length_s;  // in [0, length)
+  const double local = t * kTrajectoryRateHz;
+  const auto k = std::min(static_cast<size_t>(local), lips_.rows - 1);
+  const size_t k1 = std::min(k + 1, lips_.rows - 1);
   const double w = local - static_cast<double>(k);
   std::array<double, 4> v{};
-  for (size_t p = 0; p < 4; ++p) {
-    v[p] = (1 - w) * take.lips_mm.at(k, p) + w * take.lips_mm.at(k1, p);
-  }
+  for (size_t p = 0; p < 4; ++p) v[p] = (1 - w) * lips_.at(k, p) + w * lips_.at(k1, p);
   return v;
+}
+
+int64_t SpeakerTimeline::next_lead_in(size_t index, int64_t lead, int64_t from) const {
+  int64_t s0 = sentences_.at(index).first_sample - lead;
+  if (s0 < from) s0 += (from - s0 + length_ - 1) / length_ * length_;
+  return s0;
 }
 
 std::string SpeakerTimeline::sentence_at(double t_s) const {

@@ -11,5 +11,6 @@ speechface_test(audio_tests
     test_model_file.cpp
     test_pitch.cpp
     test_predictor.cpp
+    test_simulated_speaker.cpp
     test_streaming.cpp
   LIBS speechface::audio speechface_synthetic_corpus)

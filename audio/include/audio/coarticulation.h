@@ -44,7 +44,26 @@ struct CoarticulationOptions {
   unsigned seed = 1;
 };
 
-// v1..v4 (mm) at each time in `times_s`: times × 4.
+// One segment of the model: its centre and its (possibly varied) target.
+struct ArticulatorySegment {
+  double centre_s;
+  ArticulatoryTarget target;
+};
+
+// The segments of a phoneme sequence, centred on each phoneme, with the
+// options' random variation applied (the same seed gives the same variation).
+std::vector<ArticulatorySegment> articulatory_segments(const std::vector<PhonemeEvent>& phonemes,
+                                                       const CoarticulationOptions& options = {});
+
+// A rest segment (the neutral face, more dominant than a pause within a
+// sentence) centred at `centre_s`: what silence between sentences is made of,
+// so that the lips leave and reach rest smoothly.
+ArticulatorySegment pause_segment(double centre_s);
+
+// v1..v4 (mm) at each time in `times_s`: times × 4. Segments in any order.
+Matrix coarticulate(std::vector<ArticulatorySegment> segments, const std::vector<double>& times_s);
+
+// The same, from phonemes: coarticulate(articulatory_segments(phonemes, options), times_s).
 Matrix coarticulate(const std::vector<PhonemeEvent>& phonemes, const std::vector<double>& times_s,
                     const CoarticulationOptions& options = {});
 

@@ -30,7 +30,8 @@ struct TimelineSentence {
 class SpeakerTimeline {
  public:
   // Speaks the script `cycles` times, `pause_s` of silence before each
-  // sentence; every saying of a sentence a little different (rate, pitch,
+  // sentence and after the last (so it starts at rest, and each time round the
+  // face is at rest for 2·pause_s); every saying of a sentence a little different (rate, pitch,
   // articulation: repetition_style), as a speaker's repetitions are.
   SpeakerTimeline(const std::vector<std::string>& sentences, double pause_s = 0.8,
                   unsigned seed = 1, int cycles = 1);
@@ -39,17 +40,24 @@ class SpeakerTimeline {
   int64_t length_samples() const { return length_; }
   // Samples [first, first + n) of the endlessly repeated timeline.
   void samples(int64_t first, int64_t n, int16_t* out) const;
-  // v1..v4 (mm, from neutral) at time t_s of the repeated timeline.
+  // v1..v4 (mm, from neutral) at time t_s of the repeated timeline. One
+  // coarticulation over the whole timeline, pauses included, so the lips leave
+  // and reach rest as smoothly as they move within a sentence, round the
+  // wrap from the last sentence to the first as well.
   std::array<double, 4> lips_at(double t_s) const;
   // The sentence being spoken at t_s, or "" in a pause.
   std::string sentence_at(double t_s) const;
   // Every saying, in timeline order: cycle by cycle, the script in order.
   const std::vector<TimelineSentence>& sentences() const { return sentences_; }
+  // The first sample at or after `from` that lies `lead` samples before saying
+  // `index` begins (the timeline repeats): where a take of it starts.
+  int64_t next_lead_in(size_t index, int64_t lead, int64_t from) const;
 
  private:
   const TimelineSentence* at(int64_t sample, int64_t* offset) const;
   std::vector<TimelineSentence> sentences_;
   int64_t length_ = 0;
+  Matrix lips_;  // at kTrajectoryRateHz over [0, length], row 0 at t = 0
 };
 
 class SimulatedMicrophone : public capture::Microphone {
