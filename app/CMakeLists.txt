@@ -14,6 +14,7 @@ add_library(speechface_app STATIC
   src/cmd_devices.cpp
   src/cmd_track.cpp
   src/cmd_export.cpp
+  src/image_file.cpp
   src/cmd_inspect.cpp
   src/cmd_record.cpp
   src/devices.cpp

@@ -1,15 +1,13 @@
 // speechface export DIR --out OUTDIR [--video]
 #include <CLI/CLI.hpp>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
 #include "capture/take.h"
 #include "commands.h"
+#include "image_file.h"
 
 namespace speechface::app {
 namespace {
@@ -33,19 +31,9 @@ void run_export(const ExportArgs& a) {
     capture::Image img;
     int64_t n = 0;
     while (take.next_frame(static_cast<int>(c), rec, img)) {
-      cv::Mat m(img.height, img.width,
-                img.format == capture::PixelFormat::kRgb8 ? CV_8UC3 : CV_8UC1, img.pixels.data());
-      cv::Mat bgr;
-      if (img.format == capture::PixelFormat::kRgb8) {
-        cv::cvtColor(m, bgr, cv::COLOR_RGB2BGR);
-      } else {
-        bgr = m;
-      }
       char name[32];
       std::snprintf(name, sizeof name, "%06lld.png", static_cast<long long>(rec.video_index));
-      if (!cv::imwrite((cam_dir / name).string(), bgr)) {
-        throw std::runtime_error((cam_dir / name).string() + ": cannot write; is the disk full?");
-      }
+      write_image_png(cam_dir / name, img);
       ++n;
     }
     std::printf("camera %zu: %lld frames -> %s/\n", c, static_cast<long long>(n), cam_dir.c_str());

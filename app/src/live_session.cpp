@@ -11,6 +11,7 @@
 #include "capture/alsa_playback.h"
 #include "capture/sentence_script.h"
 #include "model_building.h"
+#include "overloaded.h"
 #include "vision/marker_snap.h"
 
 namespace speechface::app {
@@ -18,13 +19,6 @@ namespace speechface::app {
 using namespace std::chrono_literals;
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 void to_rgb(const capture::Image& img, std::vector<uint8_t>& rgb) {
   rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
@@ -42,6 +36,11 @@ LiveSession::LiveSession(const LiveOptions& options)
     : options_(options), markers_(vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv"))) {
   std::filesystem::create_directories(options_.session_dir);
   causal_ = options_.causal;
+  // Chessboard pairs captured in an earlier run of this session count.
+  if (const auto dir = options_.session_dir / "calibration"; std::filesystem::exists(dir)) {
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().filename().string().rfind("left", 0) == 0) ++chessboard_pairs_;
+  }
   script_ = capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"));
   // §4: the sentences repeated five times, in a new random order each time.
   std::mt19937 rng(7);

@@ -3,16 +3,10 @@
 #include <cstdio>
 
 #include "live_session.h"
+#include "overloaded.h"
 
 namespace speechface::app {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 ui::DeviceLine line_of(const DeviceStatus& d, bool camera) {
   ui::DeviceLine l;
@@ -151,24 +145,17 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           },
           [&](const ui::CaptureChessboardPair&) {
             std::lock_guard lock(mutex_);
-            const auto dir = options_.session_dir / "calibration";
-            std::filesystem::create_directories(dir);
-            char name[32];
-            for (int c = 0; c < 2; ++c) {
-              std::snprintf(name, sizeof name, "%s%02d.pgm", c == 0 ? "left" : "right",
-                            chessboard_pairs_ + 1);
-              const capture::Image& img = latest_[c];
-              std::FILE* f = std::fopen((dir / name).c_str(), "wb");
-              if (!f || img.empty()) continue;
-              std::fprintf(f, "P%d\n%d %d\n255\n",
-                           img.format == capture::PixelFormat::kRgb8 ? 6 : 5, img.width,
-                           img.height);
-              std::fwrite(img.pixels.data(), 1, img.pixels.size(), f);
-              std::fclose(f);
+            if (latest_[0].empty() || latest_[1].empty()) {
+              message_ = "a chessboard pair needs a picture from both cameras";
+              return;
             }
-            ++chessboard_pairs_;
+            auto pair = std::make_shared<std::array<capture::Image, 2>>(
+                std::array<capture::Image, 2>{latest_[0], latest_[1]});
+            post_job("saving a chessboard pair", [this, pair] { save_chessboard_pair(*pair); });
           },
-          [&](const ui::RunCalibration&) { post_job("calibrating", [this] { calibrate(); }); },
+          [&](const ui::RunCalibration& c) {
+            post_job("calibrating", [this, c] { calibrate(c); });
+          },
           [&](const ui::UseSimulatedCalibration&) {
             std::lock_guard lock(mutex_);
             if (!devices_.rig) return;

@@ -265,14 +265,28 @@ TEST(Panel, RKeyRecordsTheNextScriptedTake) {
   const json& t = s["takes"][0];
   EXPECT_EQ(t["status"], "complete");
   EXPECT_GT(t["frames"][0].get<int>(), 60);
-  EXPECT_EQ(t["frames"][0], t["frames"][1]);
   const auto take_dir = dir / "session" / "takes" / t["id"].get<std::string>();
   for (const char* f : {"take.json", "cam0.mkv", "cam1.mkv", "audio.wav", "slots.csv", "gaps.csv"})
     EXPECT_TRUE(std::filesystem::exists(take_dir / f)) << f;
-  const auto r =
-      test::run_command(test::speechface_binary().string() + " inspect " + take_dir.string());
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("complete"), std::string::npos) << r.out;
+  const auto r = test::run_command(test::speechface_binary().string() + " inspect " +
+                                   take_dir.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const json in = json::parse(r.out);
+  EXPECT_EQ(in["status"], "complete");
+  // Both cameras account for the same frame periods: a frame the loaded
+  // machine let a virtual camera skip (a free-running camera's underrun) is
+  // listed as missing. (Periods both skipped have no slot: slots <= periods.)
+  int periods[2];
+  for (int c = 0; c < 2; ++c) {
+    const json& cam = in["cameras"][c];
+    EXPECT_EQ(cam["frames"], t["frames"][c]);
+    periods[c] = cam["frames"].get<int>() + cam["missing"].get<int>();
+    EXPECT_GE(periods[c], in["slots"].get<int>()) << r.out;
+    EXPECT_GT(cam["frames"].get<int>(), in["slots"].get<int>() * 9 / 10) << r.out;
+  }
+  EXPECT_LE(std::abs(periods[0] - periods[1]), 1) << r.out;
+  // The simulated devices share one clock: no drift, skipped frames or not.
+  EXPECT_LT(std::abs(in["audio"]["drift_ppm"].get<double>()), 50.0) << r.out;
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0);
 }

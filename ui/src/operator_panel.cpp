@@ -9,6 +9,7 @@ namespace speechface::ui {
 
 struct OperatorPanel::Impl {
   detail::CameraViewState views[2];
+  detail::CalibrationForm calibration;
 };
 
 OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
@@ -59,7 +60,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
         ImGui::EndTabItem();
       }
       if (ImGui::BeginTabItem("Calibration")) {
-        detail::draw_calibration(s, out);
+        detail::draw_calibration(s, impl_->calibration, out);
         ImGui::EndTabItem();
       }
       if (ImGui::BeginTabItem("Model")) {

@@ -114,14 +114,28 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   }
 }
 
-void draw_calibration(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
+                      std::vector<PanelCommand>& out) {
   ImGui::TextWrapped(
-      "Hold a 9x6 chessboard in view of both cameras and capture pairs from different angles, "
-      "then run the calibration.");
+      "Hold the chessboard in view of both cameras and capture pairs from different angles and "
+      "distances (10 or more), then calibrate.");
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputInt("x", &form.cols);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputInt("inner corners", &form.rows);
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputFloat("mm a square", &form.square_mm, 0, 0, "%.2f");
+  form.cols = std::clamp(form.cols, 3, 40);
+  form.rows = std::clamp(form.rows, 3, 40);
+  form.square_mm = std::clamp(form.square_mm, 1.0f, 500.0f);
   if (ImGui::Button("Capture pair")) out.push_back(CaptureChessboardPair{});
   ImGui::SameLine();
   ImGui::Text("%d pairs", s.chessboard_pairs);
-  if (ImGui::Button("Calibrate")) out.push_back(RunCalibration{});
+  ImGui::BeginDisabled(s.chessboard_pairs < 3);
+  if (ImGui::Button("Calibrate"))
+    out.push_back(RunCalibration{form.cols, form.rows, static_cast<double>(form.square_mm)});
+  ImGui::EndDisabled();
   if (s.simulated) {
     ImGui::SameLine();
     if (ImGui::Button("Use the simulated rig's cameras")) out.push_back(UseSimulatedCalibration{});

@@ -17,9 +17,16 @@ struct CameraViewState {
   bool show_truth = false;  // the simulated rig's true marker centres, as crosses
 };
 
+// What the operator typed into the calibration form.
+struct CalibrationForm {
+  int cols = 9, rows = 6;
+  float square_mm = 25;
+};
+
 void draw_devices(const PanelSnapshot& s);
 void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out);
-void draw_calibration(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
+                      std::vector<PanelCommand>& out);
 void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], std::vector<PanelCommand>& out);
 void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out);

@@ -120,7 +120,10 @@ struct SkipPrompt {
   int delta;
 };
 struct CaptureChessboardPair {};
-struct RunCalibration {};
+struct RunCalibration {
+  int inner_cols = 9, inner_rows = 6;  // the board's inner corners
+  double square_mm = 25;               // sets the units: the lips come out in mm
+};
 struct UseSimulatedCalibration {};
 struct TrackTakes {};
 struct TrainModel {};
