@@ -16,6 +16,7 @@ add_module(vision
     src/stereo_geometry.cpp
     src/take_tracking.cpp
     src/virtual_camera.cpp
+    src/virtual_chessboard.cpp
     src/virtual_rig.cpp
   PUBLIC
     speechface::capture

@@ -14,8 +14,9 @@
 namespace speechface::app {
 
 vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s,
-                                 bool head_motion) {
+                                 bool head_motion, bool chessboard) {
   vision::RigState s;
+  if (chessboard) s.chessboard = vision::waved_chessboard(t_s);
   s.t_s = t_s;
   s.lips_mm = speaker.lips_at(t_s);
   if (head_motion) {
@@ -35,6 +36,7 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
   auto epoch = std::make_shared<std::atomic<int64_t>>(0);  // the simulated devices' shared clock
   d.sim_epoch = epoch;
   d.sim_head_motion = sim.head_motion;
+  d.sim_chessboard = std::make_shared<std::atomic<bool>>(false);
   auto need_speaker = [&] {
     if (!d.speaker) {
       if (sim.sentences.empty())
@@ -59,10 +61,13 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
       }
       auto speaker = d.speaker;
       const bool sway = sim.head_motion;
+      auto board = d.sim_chessboard;
       auto cam = std::make_unique<vision::VirtualCamera>(
           d.rig, std::stoi(arg),
-          [speaker, sway](double t) { return simulated_state(*speaker, t, sway); }, epoch,
-          settings);
+          [speaker, sway, board](double t) {
+            return simulated_state(*speaker, t, sway, board->load(std::memory_order_relaxed));
+          },
+          epoch, settings);
       d.cameras.push_back(std::move(cam));
     } else if (kind == "replay") {
       std::string dir = arg;

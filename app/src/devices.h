@@ -39,14 +39,17 @@ struct Devices {
   std::shared_ptr<const vision::VirtualRig> rig;
   std::shared_ptr<std::atomic<int64_t>> sim_epoch;  // the simulated devices' clock origin
   bool sim_head_motion = false;
+  // Whether the simulated operator holds a chessboard before the face (calibration).
+  std::shared_ptr<std::atomic<bool>> sim_chessboard;
 };
 
 // Throws naming the device spec that cannot be opened and what is accepted.
 Devices open_devices(const std::vector<std::string>& cameras, const std::string& microphone,
                      const capture::CameraSettings& settings, const SimulationOptions& sim);
 
-// The simulated rig's state at time t: the speaker's lips and a gentle sway.
+// The simulated rig's state at time t: the speaker's lips, a gentle sway and,
+// when `chessboard`, the operator's board waved before the face.
 vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s,
-                                 bool head_motion);
+                                 bool head_motion, bool chessboard = false);
 
 }  // namespace speechface::app

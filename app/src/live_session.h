@@ -73,7 +73,8 @@ class LiveSession {
   void track_takes();
   void train();
   void evaluate();
-  void save_chessboard_pair(const std::array<capture::Image, 2>& pair);
+  void save_chessboard_pair(const std::array<capture::Image, 2>& pair, int inner_cols,
+                            int inner_rows);
   void calibrate(const ui::RunCalibration& board);
   void refresh_takes();
   std::filesystem::path next_take_dir(int sentence, int repetition);

@@ -221,7 +221,20 @@ void LiveSession::evaluate() {
              " held-out frames in " + std::to_string(ev.folds) + " folds";
 }
 
-void LiveSession::save_chessboard_pair(const std::array<capture::Image, 2>& pair) {
+void LiveSession::save_chessboard_pair(const std::array<capture::Image, 2>& pair, int inner_cols,
+                                       int inner_rows) {
+  vision::ChessboardOptions board;
+  board.inner_cols = inner_cols;
+  board.inner_rows = inner_rows;
+  for (int c = 0; c < 2; ++c) {
+    if (!vision::chessboard_visible(pair[static_cast<size_t>(c)], board)) {
+      std::lock_guard lock(mutex_);
+      message_ = std::string("pair not kept: the ") + (c == 0 ? "left" : "right") +
+                 " camera does not see the whole " + std::to_string(inner_cols) + "x" +
+                 std::to_string(inner_rows) + " board";
+      return;
+    }
+  }
   const auto dir = options_.session_dir / "calibration";
   std::filesystem::create_directories(dir);
   int n = 0;
@@ -236,6 +249,7 @@ void LiveSession::save_chessboard_pair(const std::array<capture::Image, 2>& pair
   }
   std::lock_guard lock(mutex_);
   chessboard_pairs_ = n;
+  message_ = "chessboard pair " + std::to_string(n) + " kept";
 }
 
 void LiveSession::calibrate(const ui::RunCalibration& board) {

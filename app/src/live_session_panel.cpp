@@ -80,6 +80,13 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   s.takes = takes_;
   s.chessboard_pairs = chessboard_pairs_;
   s.calibration_summary = calibration_summary_;
+  s.chessboard_held = devices_.sim_chessboard && devices_.sim_chessboard->load();
+  if (devices_.rig) {  // the simulated operator's board
+    const vision::HeldChessboard board;
+    s.board_cols = board.inner_cols;
+    s.board_rows = board.inner_rows;
+    s.board_square_mm = board.square_mm;
+  }
   s.job = job_;
   s.job_log = job_log_;
   s.scores = scores_;
@@ -143,18 +150,25 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             schedule_position_ =
                 std::clamp(schedule_position_ + c.delta, 0, static_cast<int>(schedule_.size()) - 1);
           },
-          [&](const ui::CaptureChessboardPair&) {
-            std::lock_guard lock(mutex_);
-            if (latest_[0].empty() || latest_[1].empty()) {
-              message_ = "a chessboard pair needs a picture from both cameras";
-              return;
+          [&](const ui::CaptureChessboardPair& c) {
+            std::shared_ptr<std::array<capture::Image, 2>> pair;
+            {
+              std::lock_guard lock(mutex_);
+              if (latest_[0].empty() || latest_[1].empty()) {
+                message_ = "a chessboard pair needs a picture from both cameras";
+                return;
+              }
+              pair = std::make_shared<std::array<capture::Image, 2>>(
+                  std::array<capture::Image, 2>{latest_[0], latest_[1]});
             }
-            auto pair = std::make_shared<std::array<capture::Image, 2>>(
-                std::array<capture::Image, 2>{latest_[0], latest_[1]});
-            post_job("saving a chessboard pair", [this, pair] { save_chessboard_pair(*pair); });
+            post_job("saving a chessboard pair",
+                     [this, pair, c] { save_chessboard_pair(*pair, c.inner_cols, c.inner_rows); });
           },
           [&](const ui::RunCalibration& c) {
             post_job("calibrating", [this, c] { calibrate(c); });
+          },
+          [&](const ui::HoldUpChessboard& c) {
+            if (devices_.sim_chessboard) devices_.sim_chessboard->store(c.on);
           },
           [&](const ui::UseSimulatedCalibration&) {
             std::lock_guard lock(mutex_);

@@ -62,6 +62,9 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["lips"] = s.lips;
   j["measured_valid"] = s.measured_valid;
   j["recording"] = s.recording;
+  j["chessboard_held"] = s.chessboard_held;
+  j["chessboard_pairs"] = s.chessboard_pairs;
+  j["calibration"] = s.calibration_summary;
   j["job"] = s.job;
   j["message"] = s.message;
   j["cameras"] = nlohmann::json::array();

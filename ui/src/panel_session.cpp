@@ -116,9 +116,22 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
 
 void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
                       std::vector<PanelCommand>& out) {
+  if (!form.filled) {
+    form.cols = s.board_cols;
+    form.rows = s.board_rows;
+    form.square_mm = static_cast<float>(s.board_square_mm);
+    form.filled = true;
+  }
   ImGui::TextWrapped(
       "Hold the chessboard in view of both cameras and capture pairs from different angles and "
       "distances (10 or more), then calibrate.");
+  if (s.simulated) {
+    bool held = s.chessboard_held;
+    if (ImGui::Checkbox("The simulated operator holds up the board", &held))
+      out.push_back(HoldUpChessboard{held});
+    ImGui::SameLine();
+    ImGui::TextDisabled("(markers it covers are lost: place them again afterwards)");
+  }
   ImGui::SetNextItemWidth(90);
   ImGui::InputInt("x", &form.cols);
   ImGui::SameLine();
@@ -129,7 +142,7 @@ void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
   form.cols = std::clamp(form.cols, 3, 40);
   form.rows = std::clamp(form.rows, 3, 40);
   form.square_mm = std::clamp(form.square_mm, 1.0f, 500.0f);
-  if (ImGui::Button("Capture pair")) out.push_back(CaptureChessboardPair{});
+  if (ImGui::Button("Capture pair")) out.push_back(CaptureChessboardPair{form.cols, form.rows});
   ImGui::SameLine();
   ImGui::Text("%d pairs", s.chessboard_pairs);
   ImGui::BeginDisabled(s.chessboard_pairs < 3);

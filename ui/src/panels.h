@@ -19,6 +19,7 @@ struct CameraViewState {
 
 // What the operator typed into the calibration form.
 struct CalibrationForm {
+  bool filled = false;  // from the rig's board, once
   int cols = 9, rows = 6;
   float square_mm = 25;
 };

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cv_convert.h"
+#include "image_convert.h"
 
 namespace speechface::vision {
 namespace {
@@ -75,6 +76,14 @@ bool find_board(const cv::Mat& grey, cv::Size board, std::vector<cv::Point2f>& c
 }
 
 }  // namespace
+
+bool chessboard_visible(const capture::Image& image, const ChessboardOptions& board) {
+  cv::Mat storage;
+  std::vector<cv::Point2f> corners;
+  return cv::findChessboardCorners(detail::grey_of(image, storage),
+                                   cv::Size(board.inner_cols, board.inner_rows), corners,
+                                   cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+}
 
 ChessboardReport calibrate_from_chessboards(const std::vector<std::filesystem::path>& left,
                                             const std::vector<std::filesystem::path>& right,

@@ -1,11 +1,14 @@
 #include "vision/virtual_rig.h"
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
+#include "virtual_chessboard.h"
 #include "vision/face_kinematics.h"
 #include "vision/stereo_geometry.h"
 
@@ -17,8 +20,34 @@ void VirtualRigOptions::check() const {
   }
 }
 
+struct VirtualRig::PixelRays {
+  std::once_flag once;
+  cv::Mat rays;  // CV_32FC2, height × width: undistorted x/z, y/z of each pixel
+};
+
+const VirtualRig::PixelRays& VirtualRig::rays(int camera) const {
+  PixelRays& r = *rays_[camera];
+  std::call_once(r.once, [&] {
+    const CameraIntrinsics& k = camera == 0 ? calibration_.left : calibration_.right;
+    const int W = options_.width, H = options_.height;
+    cv::Mat px(H * W, 1, CV_32FC2);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) px.at<cv::Vec2f>(y * W + x) = cv::Vec2f(x, y);
+    const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+    const std::vector<double> D(k.distortion.begin(), k.distortion.end());
+    cv::Mat out;
+    cv::undistortPoints(
+        px, out, K, D, cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-9));
+    r.rays = out.reshape(2, H);
+  });
+  return r;
+}
+
 VirtualRig::VirtualRig(const MarkerSet& markers, const VirtualRigOptions& options)
-    : markers_(markers), options_(options) {
+    : markers_(markers),
+      options_(options),
+      rays_{std::make_shared<PixelRays>(), std::make_shared<PixelRays>()} {
   options_.check();
   // Rig frame: x right, y down, z forward (OpenCV camera convention), origin
   // between the cameras. Each camera is toed in to look at the face.
@@ -72,6 +101,13 @@ std::vector<Vec2> VirtualRig::marker_pixels(int camera, const RigState& state) c
 Vec2 VirtualRig::pixel_of(int camera, const RigState& state, const Vec3& in_head) const {
   return project(camera == 0 ? calibration_.left : calibration_.right,
                  cam_from_head(camera, state) * in_head);
+}
+
+std::vector<Vec2> VirtualRig::chessboard_corners(int camera, const HeldChessboard& board) const {
+  const Rigid3 T = cam_from_rig_[camera] * board.rig_from_board;
+  std::vector<Vec3> in_cam;
+  for (const Vec3& p : board.inner_corners()) in_cam.push_back(T * p);
+  return project(camera == 0 ? calibration_.left : calibration_.right, in_cam);
 }
 
 std::vector<bool> VirtualRig::occluded(int camera, const RigState& state) const {
@@ -236,6 +272,30 @@ capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t fr
     if (z > 0) {
       draw_disc(img, ip[occl0 + i], options_.focal_px * state.occluders[i].radius_mm / z,
                 cv::Vec3f(110, 140, 200));
+    }
+  }
+  // A chessboard held up in front of it all.
+  if (state.chessboard) {
+    const HeldChessboard& b = *state.chessboard;
+    const Rigid3 Tb = cam_from_rig_[camera] * b.rig_from_board;
+    // Its outline (border included), sampled along the edges: distortion bends them.
+    const double hu = ((b.inner_cols + 1) / 2.0 + 1.0) * b.square_mm,
+                 hv = ((b.inner_rows + 1) / 2.0 + 1.0) * b.square_mm;
+    std::vector<Vec3> edge;
+    for (int i = 0; i <= 16; ++i) {
+      const double f = -1 + i / 8.0;
+      for (const Vec3& p :
+           {Vec3{f * hu, -hv, 0}, Vec3{f * hu, hv, 0}, Vec3{-hu, f * hv, 0}, Vec3{hu, f * hv, 0}})
+        edge.push_back(Tb * p);
+    }
+    bool in_front = true;
+    for (const Vec3& p : edge) in_front = in_front && p.z > 0;
+    if (in_front) {
+      std::vector<cv::Point2f> outline_px;
+      for (const Vec2& q : project(k, edge))
+        outline_px.emplace_back(static_cast<float>(q.x), static_cast<float>(q.y));
+      detail::draw_chessboard(img, rays(camera).rays, Tb, b,
+                              cv::boundingRect(outline_px) & cv::Rect(0, 0, W, H));
     }
   }
   // Lighting change, optics and sensor.

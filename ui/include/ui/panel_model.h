@@ -76,6 +76,9 @@ struct PanelSnapshot {
   // Calibration
   int chessboard_pairs = 0;
   std::string calibration_summary;
+  bool chessboard_held = false;        // the simulated operator holds up the rig's board
+  int board_cols = 9, board_rows = 6;  // the board this rig is calibrated with
+  double board_square_mm = 25;
   // Model
   std::string job;  // the background job running now, or ""
   std::string job_log;
@@ -119,12 +122,17 @@ struct SetSpeaker {
 struct SkipPrompt {
   int delta;
 };
-struct CaptureChessboardPair {};
+struct CaptureChessboardPair {  // kept only when both views show the whole board
+  int inner_cols = 9, inner_rows = 6;
+};
 struct RunCalibration {
   int inner_cols = 9, inner_rows = 6;  // the board's inner corners
   double square_mm = 25;               // sets the units: the lips come out in mm
 };
 struct UseSimulatedCalibration {};
+struct HoldUpChessboard {  // simulated rig: the operator holds the board before the face
+  bool on;
+};
 struct TrackTakes {};
 struct TrainModel {};
 struct EvaluateModel {};
@@ -145,7 +153,7 @@ struct OrbitFace {
 using PanelCommand =
     std::variant<PlaceMarker, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral, StartRecording,
                  StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
-                 UseSimulatedCalibration, TrackTakes, TrainModel, EvaluateModel, UseDemoModel,
-                 SetLive, SetCausal, SetAudioOut, OrbitFace>;
+                 UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
+                 UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace>;
 
 }  // namespace speechface::ui

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "capture/frame.h"
 #include "vision/geometry.h"
 
 namespace speechface::vision {
@@ -58,6 +59,10 @@ struct ChessboardReport {
   std::vector<std::string> used;      // left image of each pair used
   std::vector<std::string> rejected;  // "<left image>: <reason>"
 };
+
+// Whether the whole board (its inner_cols × inner_rows inner corners) is seen
+// in `image`: what a captured calibration pair must show in both views.
+bool chessboard_visible(const capture::Image& image, const ChessboardOptions& board);
 
 // Pairs are matched by position in the two lists. Throws when fewer than three
 // pairs show the whole board in both views, or the images differ in size.

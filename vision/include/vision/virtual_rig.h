@@ -7,10 +7,13 @@
 // corners, where the lips stay joined), the markers as small dark
 // discs (anti-aliased at their exact projected centre), optional occluders (a
 // finger before the face), lighting that changes over time, optical blur and
-// sensor noise (seeded by the frame index, so frames are reproducible).
+// sensor noise (seeded by the frame index, so frames are reproducible), and
+// on request a chessboard held up for calibration.
 // Immutable after construction; render() is thread-safe.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "capture/frame.h"
@@ -42,11 +45,29 @@ struct Occluder {
   double radius_mm = 10.0;
 };
 
+// A chessboard held up before the face, to calibrate the rig as the real one
+// is calibrated. Board frame: origin at the board's centre, x along a row of
+// inner corners, y down the columns, z away from the cameras; the checkered
+// area is (inner_cols + 1) × (inner_rows + 1) squares, with a white border.
+struct HeldChessboard {
+  int inner_cols = 9, inner_rows = 6;
+  double square_mm = 15;
+  Rigid3 rig_from_board;  // rig frame: between the cameras, x right, y down, z forward
+  // The inner corners in the board frame, row by row (OpenCV's order).
+  std::vector<Vec3> inner_corners() const;
+};
+
+// The board as an operator shows it to the cameras: held `distance_mm` from
+// them, slowly moved about and tilted by up to 25° either way, so that pairs
+// captured a few seconds apart see it from different angles.
+HeldChessboard waved_chessboard(double t_s, double distance_mm = 420);
+
 struct RigState {
   double t_s = 0;
   LipParameters lips_mm{};  // v1..v4 deltas from the neutral face
   Rigid3 head_motion;       // applied in the head frame (about the nose bridge)
   std::vector<Occluder> occluders;
+  std::optional<HeldChessboard> chessboard;  // drawn in front of the face
 };
 
 class VirtualRig {
@@ -66,16 +87,21 @@ class VirtualRig {
   Vec2 pixel_of(int camera, const RigState& state, const Vec3& in_head) const;
   // Whether each marker is hidden by an occluder in that camera.
   std::vector<bool> occluded(int camera, const RigState& state) const;
+  // The true pixels of a held chessboard's inner corners, in OpenCV's order.
+  std::vector<Vec2> chessboard_corners(int camera, const HeldChessboard& board) const;
   // The frame camera `camera` sees; `frame_index` seeds the noise.
   capture::Image render(int camera, const RigState& state, uint64_t frame_index) const;
 
  private:
+  struct PixelRays;  // every pixel's undistorted viewing ray, made when first needed
+  const PixelRays& rays(int camera) const;
   Rigid3 cam_from_head(int camera, const RigState& state) const;
   MarkerSet markers_;
   VirtualRigOptions options_;
   StereoCalibration calibration_;
   Rigid3 cam_from_rig_[2];
   Rigid3 rig_from_head_;
+  std::shared_ptr<PixelRays> rays_[2];
 };
 
 }  // namespace speechface::vision
