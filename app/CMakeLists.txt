@@ -15,6 +15,7 @@ add_library(speechface_app STATIC
   src/cmd_track.cpp
   src/cmd_export.cpp
   src/image_file.cpp
+  src/marker_fap_file.cpp
   src/cmd_inspect.cpp
   src/cmd_record.cpp
   src/devices.cpp

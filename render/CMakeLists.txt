@@ -13,6 +13,7 @@ add_module(render
     src/fap_deformer.cpp
     src/fap_file.cpp
     src/lip_faps.cpp
+    src/marker_faps.cpp
     src/mpeg4.cpp
     src/offscreen.cpp
     src/texture_target.cpp

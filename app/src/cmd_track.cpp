@@ -9,6 +9,8 @@
 #include "audio/corpus.h"
 #include "capture/take.h"
 #include "commands.h"
+#include "marker_fap_file.h"
+#include "render/fap_file.h"
 #include "vision/take_tracking.h"
 
 namespace speechface::app {
@@ -20,6 +22,7 @@ struct TrackArgs {
   std::string calib;
   std::string out;
   std::string id;
+  std::string fap;
   int neutral_frames = 30;
   int search_px = 12;
 };
@@ -48,6 +51,7 @@ void run_track(const TrackArgs& a) {
   vision::TakeTrackingOptions o;
   o.neutral_frames = static_cast<size_t>(a.neutral_frames);
   o.tracker.search_radius_px = a.search_px;
+  o.keep_markers_in_head = !a.fap.empty();
   const std::string id = a.id.empty() ? dir.filename().string() : a.id;
   const vision::TakeTrackingSummary s = vision::track_take(take, set, calib, init, o, a.out, id);
   audio::add_take_to_corpus(a.out, {id, take.info().sentence, take.info().repetition, {}, {}},
@@ -55,6 +59,11 @@ void run_track(const TrackArgs& a) {
   std::printf("%s: %zu frames tracked, %zu with v1..v4 -> %s/%s.csv (corpus %s)\n", dir.c_str(),
               s.frames, s.frames_with_lips, a.out.c_str(), id.c_str(), a.out.c_str());
   for (const auto& l : s.lost) std::printf("  %s\n", l.c_str());
+  if (!a.fap.empty()) {
+    render::write_fap_file(a.fap, marker_fap_sequence(set, s.markers_in_head, o.neutral_frames,
+                                                      take.info().cameras.front().fps, id));
+    std::printf("the markers as FAPs -> %s\n", a.fap.c_str());
+  }
 }
 
 }  // namespace
@@ -75,6 +84,9 @@ void register_track(CLI::App& app) {
                 "Corpus directory: gets <take>.csv, <take>.wav, marker tracks and a takes.csv row")
       ->required();
   c->add_option("--id", args->id, "Take id in the corpus (default: the take directory's name)");
+  c->add_option("--fap", args->fap,
+                "Also write the 3D markers themselves as an MPEG-4 FAP file (the lips, corners "
+                "and jaw as measured, in the speaker's FAP units), for `render`");
   c->add_option("--neutral-frames", args->neutral_frames,
                 "First frames averaged as the neutral face (§4)")
       ->check(CLI::Range(1, 10000))

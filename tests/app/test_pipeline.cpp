@@ -11,6 +11,7 @@
 #include "capture/csv.h"
 #include "capture_session.h"
 #include "devices.h"
+#include "marker_fap_file.h"
 #include "test_paths.h"
 #include "vision/marker_init.h"
 #include "vision/take_tracking.h"
@@ -45,8 +46,10 @@ TEST(Pipeline, RecordedSimulatedTakesBecomeACorpusWithTheSpeakersLips) {
   for (int c = 0; c < 2; ++c) {
     for (const auto& p : rig->marker_pixels(c, s0)) init.positions[c].push_back(p);
   }
-  const vision::TakeTrackingSummary s =
-      vision::track_take(take, rig->markers(), rig->calibration(), init, {}, root / "corpus", "t1");
+  vision::TakeTrackingOptions options;
+  options.keep_markers_in_head = true;
+  const vision::TakeTrackingSummary s = vision::track_take(take, rig->markers(), rig->calibration(),
+                                                           init, options, root / "corpus", "t1");
   EXPECT_EQ(s.frames, 240u);
   EXPECT_EQ(s.frames_with_lips, 240u);
   EXPECT_TRUE(s.lost.empty()) << s.lost.front();
@@ -78,6 +81,26 @@ TEST(Pipeline, RecordedSimulatedTakesBecomeACorpusWithTheSpeakersLips) {
   }
   EXPECT_GT(range, 3.0) << "the speaker's lips should move several mm";
   EXPECT_LT(worst, 0.5) << "worst v1..v4 error through record, track and reconstruction, mm";
+
+  // The markers themselves as FAPs (track --fap): the jaw's FAP follows v3,
+  // and the corners' stretch is half the widening v1.
+  const render::FapSequence faps =
+      app::marker_fap_sequence(rig->markers(), s.markers_in_head, 30, 60.0, "t1");
+  ASSERT_EQ(faps.frames.size(), 240u);
+  const double mns = (47.0 - (58.0 + 70.0) / 2) * -1 / 1024, mw = 50.0 / 1024;  // mpeg4_27.csv
+  double worst_jaw = 0, worst_corner = 0;
+  for (size_t k = 0; k < faps.frames.size(); ++k) {
+    const auto l = speaker->lips_at(device_t[k]);
+    ASSERT_TRUE(faps.frames[k].has(3) && faps.frames[k].has(53)) << "frame " << k;
+    worst_jaw =
+        std::max(worst_jaw, std::abs(faps.frames[k].get(3) * mns - (l[2] - truth_neutral[2])));
+    worst_corner = std::max(worst_corner,
+                            std::abs(faps.frames[k].get(53) * mw - (l[0] - truth_neutral[0]) / 2));
+  }
+  // open_jaw is the chin's vertical drop; v3 the nose-to-chin distance, which
+  // the jaw's swing forward also changes a little.
+  EXPECT_LT(worst_jaw, 0.8) << "open_jaw against v3, mm";
+  EXPECT_LT(worst_corner, 0.5) << "stretch_l_cornerlip_o against v1 / 2, mm";
 
   // The corpus holds the take and loads: audio and trajectory agree in length.
   const auto corpus = audio::open_corpus(root / "corpus");

@@ -8,6 +8,7 @@
 #include "render/face_model.h"
 #include "render/fap_deformer.h"
 #include "render/lip_faps.h"
+#include "render/marker_faps.h"
 #include "test_paths.h"
 
 namespace speechface::render {
@@ -157,6 +158,61 @@ TEST(LipFaps, DeformedFaceShowsTheLipParameters) {
   const unsigned lc = nearest("8.3", Region::kUpperLip), rc = nearest("8.4", Region::kUpperLip);
   const float widening = (p[lc].x - p[rc].x) - (m.positions[lc].x - m.positions[rc].x);
   EXPECT_NEAR(widening, 6.0f, 0.5f) << "v1, the lip width";
+}
+
+// The markers themselves (the paper's debugging path): the face does what they did.
+TEST(MarkerFaps, DeformedFaceMovesAsTheMarkersDid) {
+  const FaceModel& m = face();
+  const FapDeformer d(m);
+  const double r = d.lower_lip_per_jaw();
+  // Corners 3 mm out each, the chin 5 mm down, the lower lip 8 mm down, the upper 2 mm up.
+  const MarkerDisplacements disp{{"8.3", {3, 0, 0}},  {"8.4", {-3, 0, 0}}, {"2.10", {0, -5, 0}},
+                                 {"8.2", {0, -8, 0}}, {"8.7", {0, -8, 0}}, {"8.8", {0, -8, 0}},
+                                 {"8.1", {0, 2, 0}},  {"8.5", {0, 2, 0}},  {"8.6", {0, 2, 0}}};
+  const FapFrame f = markers_to_faps(disp, m.fapu, 7, r);
+  EXPECT_EQ(f.number, 7);
+  EXPECT_EQ(f.get(3), static_cast<int>(std::lround(5.0 / m.fapu.mns)));  // open_jaw
+  EXPECT_EQ(f.get(53), static_cast<int>(std::lround(3.0 / m.fapu.mw)));  // both corners out
+  EXPECT_EQ(f.get(54), f.get(53));
+  EXPECT_EQ(f.get(51), static_cast<int>(std::lround(-2.0 / m.fapu.mns)));  // the upper lip up
+  EXPECT_EQ(f.get(52), static_cast<int>(std::lround((-8.0 + r * 5.0) / m.fapu.mns)));
+  EXPECT_EQ(f.get(4), f.get(51));  // inner lips follow the outer
+  EXPECT_FALSE(f.has(61));         // no nose marker moved: no nose FAP
+  std::vector<glm::vec3> p;
+  d.apply(f, p);
+  auto nearest = [&](const char* fp, Region reg) {
+    unsigned best = 0;
+    float bd = 1e9f;
+    for (unsigned i = 0; i < m.vertex_count(); ++i) {
+      const float dd = glm::distance(m.positions[i], m.fdp.at(fp));
+      if (m.regions[i] == reg && dd < bd) bd = dd, best = i;
+    }
+    return best;
+  };
+  const unsigned up = nearest("2.2", Region::kUpperLip), lo = nearest("2.3", Region::kLowerLip);
+  EXPECT_NEAR(m.positions[lo].y - p[lo].y, 8.0f, 0.5f) << "the lower lip";
+  EXPECT_NEAR(p[up].y - m.positions[up].y, 2.0f, 0.5f) << "the upper lip";
+  const unsigned lc = nearest("8.3", Region::kUpperLip), rc = nearest("8.4", Region::kUpperLip);
+  EXPECT_NEAR((p[lc].x - p[rc].x) - (m.positions[lc].x - m.positions[rc].x), 6.0f, 0.5f);
+}
+
+TEST(MarkerFaps, FapUnitsComeFromTheSpeakersNeutralFace) {
+  const MarkerDisplacements neutral{{"9.15", {0, -47, 9}},
+                                    {"8.1", {0, -58, 11}},
+                                    {"8.2", {0, -70, 9}},
+                                    {"8.3", {25, -64, -2}},
+                                    {"8.4", {-25, -64, -2}}};
+  const FapUnits u = fapu_from_markers(neutral);
+  EXPECT_DOUBLE_EQ(u.mns, 17.0 / 1024);  // nose bottom to the mouth's middle (y −64)
+  EXPECT_DOUBLE_EQ(u.mw, 50.0 / 1024);
+  MarkerDisplacements no_nose = neutral;
+  no_nose.erase("9.15");
+  try {
+    fapu_from_markers(no_nose);
+    ADD_FAILURE() << "FAP units without the nose marker";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("9.15"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ExternalMesh, FlameTemplateLoadsWithItsLandmarks) {

@@ -104,6 +104,12 @@ TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
                    t_s, set[m].fdp.c_str(), p.x, p.y, p.z, r.residual_px[m], to_string(r.view[m]));
     }
     if (r.lips_mm) lips.emplace_back(t_s, *r.lips_mm);
+    if (options.keep_markers_in_head) {
+      auto& in_head = summary.markers_in_head.emplace_back(set.size());
+      for (size_t m = 0; m < set.size(); ++m) {
+        if (r.head_found && r.view[m] == MarkerView::kBoth) in_head[m] = r.markers_in_head[m];
+      }
+    }
   }
   if (!placed) throw std::runtime_error("the take has no frame pair to place the markers on");
   std::vector<std::optional<LipParameters>> raw;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "capture/take.h"
@@ -22,12 +23,16 @@ namespace speechface::vision {
 struct TakeTrackingOptions {
   TrackerOptions tracker;
   size_t neutral_frames = 30;  // §4: each take starts from the neutral face; 0.5 s at 60 fps
+  bool keep_markers_in_head = false;  // fill TakeTrackingSummary::markers_in_head
 };
 
 struct TakeTrackingSummary {
   size_t frames = 0;
   size_t frames_with_lips = 0;
   std::vector<std::string> lost;  // "8.3 lost in camera 0 at frame 41"
+  // Per frame, each marker in the head frame (mm), where it was reconstructed
+  // and the head found; with keep_markers_in_head.
+  std::vector<std::vector<std::optional<Vec3>>> markers_in_head;
 };
 
 TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
