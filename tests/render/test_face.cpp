@@ -130,6 +130,17 @@ TEST(Face, OpenJawDropsTheChinByItsAmount) {
   }
 }
 
+// The vertex of region `r` nearest feature point `fp` on the neutral face.
+unsigned nearest_vertex(const FaceModel& m, const char* fp, Region r) {
+  unsigned best = 0;
+  float bd = 1e9f;
+  for (unsigned i = 0; i < m.vertex_count(); ++i) {
+    const float dd = glm::distance(m.positions[i], m.fdp.at(fp));
+    if (m.regions[i] == r && dd < bd) bd = dd, best = i;
+  }
+  return best;
+}
+
 // The v1..v4 mapping, measured back on the deformed face.
 TEST(LipFaps, DeformedFaceShowsTheLipParameters) {
   const FaceModel& m = face();
@@ -141,15 +152,7 @@ TEST(LipFaps, DeformedFaceShowsTheLipParameters) {
   EXPECT_EQ(f.get(53), static_cast<int>(std::lround(3.0 / m.fapu.mw)));
   EXPECT_EQ(f.get(51), static_cast<int>(std::lround(-(10.0 - 8.0) / m.fapu.mns)));
   d.apply(f, p);
-  auto nearest = [&](const char* fp, Region r) {
-    unsigned best = 0;
-    float bd = 1e9f;
-    for (unsigned i = 0; i < m.vertex_count(); ++i) {
-      const float dd = glm::distance(m.positions[i], m.fdp.at(fp));
-      if (m.regions[i] == r && dd < bd) bd = dd, best = i;
-    }
-    return best;
-  };
+  const auto nearest = [&](const char* fp, Region r) { return nearest_vertex(m, fp, r); };
   const unsigned up = nearest("2.2", Region::kUpperLip), lo = nearest("2.3", Region::kLowerLip);
   const float opening = (p[up].y - p[lo].y) - (m.positions[up].y - m.positions[lo].y);
   EXPECT_NEAR(opening, 10.0f, 0.5f) << "v2, the lip opening";
@@ -180,15 +183,7 @@ TEST(MarkerFaps, DeformedFaceMovesAsTheMarkersDid) {
   EXPECT_FALSE(f.has(61));         // no nose marker moved: no nose FAP
   std::vector<glm::vec3> p;
   d.apply(f, p);
-  auto nearest = [&](const char* fp, Region reg) {
-    unsigned best = 0;
-    float bd = 1e9f;
-    for (unsigned i = 0; i < m.vertex_count(); ++i) {
-      const float dd = glm::distance(m.positions[i], m.fdp.at(fp));
-      if (m.regions[i] == reg && dd < bd) bd = dd, best = i;
-    }
-    return best;
-  };
+  const auto nearest = [&](const char* fp, Region reg) { return nearest_vertex(m, fp, reg); };
   const unsigned up = nearest("2.2", Region::kUpperLip), lo = nearest("2.3", Region::kLowerLip);
   EXPECT_NEAR(m.positions[lo].y - p[lo].y, 8.0f, 0.5f) << "the lower lip";
   EXPECT_NEAR(p[up].y - m.positions[up].y, 2.0f, 0.5f) << "the upper lip";
