@@ -1,8 +1,10 @@
 // speechface record --camera ID --camera ID --mic DEV --seconds N --out DIR [--sentence TEXT]
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <climits>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
@@ -93,12 +95,15 @@ void run_record(const RecordArgs& a) {
   if (speaker && sim_epoch->load() != 0) {
     // The simulated speaker says its script round and round: as an operator
     // waits for the speaker, the take starts half a second before the next
-    // saying of the first sentence, with the face at rest.
+    // sentence the speaker begins, with the face at rest.
     const auto sample_now = [&] {
       return (capture::monotonic_ns() - sim_epoch->load()) * speaker->sample_rate_hz() /
              1'000'000'000LL;
     };
-    const int64_t start = speaker->next_lead_in(0, speaker->sample_rate_hz() / 2, sample_now());
+    const int64_t now = sample_now();
+    int64_t start = INT64_MAX;
+    for (size_t i = 0; i < speaker->sentences().size(); ++i)
+      start = std::min(start, speaker->next_lead_in(i, speaker->sample_rate_hz() / 2, now));
     while (!g_interrupted && sample_now() < start)
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     if (g_interrupted) {
@@ -161,7 +166,7 @@ void register_record(CLI::App& app) {
   c->add_option("--out", args->out, "New take directory")->required();
   c->add_option("--sentence", args->sentence,
                 "What the speaker says (and the simulated speaker speaks; on the simulated "
-                "rig the take starts 0.5 s before it)");
+                "rig the take starts 0.5 s before the speaker next begins a sentence)");
   c->add_option("--speaker", args->speaker, "Speaker's name for take.json");
   c->add_option("--repetition", args->repetition, "Repetition number for take.json")
       ->capture_default_str();
