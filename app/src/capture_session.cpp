@@ -178,6 +178,8 @@ void CaptureSession::sync_loop() {
     const int64_t slot_index = assembler.slots_made();  // the slot being filled
     bool consumed[2] = {false, false};
     const auto step = assembler.step(front, consumed, *open, gaps, capture::monotonic_ns());
+    // A frame dropped as late is accounted for by that gap alone.
+    const bool late = !gaps.empty() && gaps.back().kind == capture::GapKind::kLateFrame;
     for (size_t c = 0; c < cameras_.size(); ++c) {
       if (!consumed[c]) continue;
       const capture::Frame& f = *front[c];
@@ -189,7 +191,7 @@ void CaptureSession::sync_loop() {
                             std::to_string(seq) +
                             " (dropped by the device, the network or a full capture queue)"});
       }
-      if (f.info.status == capture::FrameStatus::kIncomplete) {
+      if (f.info.status == capture::FrameStatus::kIncomplete && !late) {
         gaps.push_back(
             {capture::GapKind::kIncompleteFrame, static_cast<int>(c), f.info.t_ns, f.info.t_ns, 1,
              "frame " + std::to_string(seq) + " arrived incomplete (lost packets); not kept"});

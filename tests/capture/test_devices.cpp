@@ -64,21 +64,25 @@ struct SourceSkips {
   int64_t stalls = 0;  // times it stalled
 };
 
-SourceSkips source_skipped_slots(const std::vector<capture::FrameRecord>& frames, int camera,
-                                 double fps) {
+// Frame periods skipped between successive times.
+SourceSkips skipped_periods(const std::vector<int64_t>& t_ns, double fps) {
   SourceSkips s;
-  int64_t last = -1;
-  for (const auto& f : frames) {
-    if (f.camera != camera) continue;
-    if (last >= 0) {
-      const int64_t k =
-          std::max<int64_t>(0, std::llround(static_cast<double>(f.t_ns - last) * fps / 1e9) - 1);
-      s.slots += k;
-      s.stalls += k > 0;
-    }
-    last = f.t_ns;
+  for (size_t i = 1; i < t_ns.size(); ++i) {
+    const int64_t k = std::max<int64_t>(
+        0, std::llround(static_cast<double>(t_ns[i] - t_ns[i - 1]) * fps / 1e9) - 1);
+    s.slots += k;
+    s.stalls += k > 0;
   }
   return s;
+}
+
+SourceSkips source_skipped_slots(const std::vector<capture::FrameRecord>& frames, int camera,
+                                 double fps) {
+  std::vector<int64_t> t;
+  for (const auto& f : frames) {
+    if (f.camera == camera) t.push_back(f.t_ns);
+  }
+  return skipped_periods(t, fps);
 }
 
 struct Recorded {
@@ -142,10 +146,15 @@ TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
     }
     EXPECT_EQ(static_cast<int64_t>(last - first + 1), n) << "camera " << c;
     EXPECT_EQ(s.cameras[static_cast<size_t>(c)].missing, 0);
-    // ...and with the slots the fake camera itself skipped, the take holds 600 ± 1 frames.
+    // ...and with the periods the fake camera itself skipped, the take holds
+    // 600 ± 1 frames (periods both cameras skipped have no slot of the 600).
     const int64_t skipped = source_skipped_slots(take.frames(), c, 60.0).slots;
-    EXPECT_NEAR(static_cast<double>(n + skipped), 600.0, 1.0)
-        << "camera " << c << ": " << n << " frames, " << skipped << " skipped by the source";
+    std::vector<int64_t> slot_t;
+    for (const auto& sl : take.slots()) slot_t.push_back(sl.t_ns);
+    const int64_t no_slot = skipped_periods(slot_t, 60.0).slots;
+    EXPECT_NEAR(static_cast<double>(n + skipped - no_slot), 600.0, 1.0)
+        << "camera " << c << ": " << n << " frames, " << skipped
+        << " periods skipped by the source, " << no_slot << " of them by both cameras";
     RecordProperty("camera" + std::to_string(c) + "_frames", std::to_string(n));
   }
   // Every slot pairs, except where one camera's source skipped (its partner is alone).
