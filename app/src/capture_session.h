@@ -27,7 +27,7 @@ namespace speechface::app {
 
 struct SessionOptions {
   double ring_seconds = 2.0;  // AV ring capacity: a consumer may lag this much
-  size_t camera_queue = 16;   // frames between a camera thread and the sync thread (0.27 s)
+  size_t camera_queue = 24;   // frames between a camera thread and the sync thread (0.4 s)
 };
 
 struct DeviceStatus {

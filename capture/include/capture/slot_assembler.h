@@ -27,10 +27,14 @@ namespace speechface::capture {
 
 struct AssemblerOptions {
   int cameras = 2;
-  double fps = 60.0;                       // §3
-  int sample_rate_hz = 16000;              // §3.1
-  int64_t unpaired_after_ns = 50'000'000;  // three frame periods
-  int64_t audio_wait_ns = 200'000'000;     // a slot waits this long for its audio
+  double fps = 60.0;           // §3
+  int sample_rate_hz = 16000;  // §3.1
+  // How long a frame waits for a silent partner camera before going out
+  // alone: twelve frame periods, longer than the stalls of a loaded host or the
+  // fake GigE camera (about 100 ms), so a camera that only paused is waited for
+  // instead of its frames arriving after their slots.
+  int64_t unpaired_after_ns = 200'000'000;
+  int64_t audio_wait_ns = 200'000'000;  // a slot waits this long for its audio
   bool has_microphone = true;
 };
 
