@@ -129,8 +129,9 @@ void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
     bool held = s.chessboard_held;
     if (ImGui::Checkbox("The simulated operator holds up the board", &held))
       out.push_back(HoldUpChessboard{held});
-    ImGui::SameLine();
-    ImGui::TextDisabled("(markers it covers are lost: place them again afterwards)");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("Markers the board covers are lost: place them again afterwards.");
+    ImGui::PopStyleColor();
   }
   ImGui::SetNextItemWidth(90);
   ImGui::InputInt("x", &form.cols);
