@@ -14,6 +14,14 @@ SpeakerTimeline::SpeakerTimeline(const std::vector<std::string>& sentences, doub
   if (cycles < 1)
     throw std::invalid_argument("the simulated speaker says the script at least once");
   const auto pause = static_cast<int64_t>(pause_s * 16000);
+  // The articulation of every saying (with its own variation, as in its take),
+  // placed on the timeline, and the neutral face every 0.1 s of each pause.
+  std::vector<ArticulatorySegment> segments;
+  const auto rest = [&](int64_t from, int64_t to) {
+    for (double c = static_cast<double>(from) / 16000 + 0.05; c < static_cast<double>(to) / 16000;
+         c += 0.1)
+      segments.push_back(pause_segment(c));
+  };
   int r = 1;
   for (int c = 0; c < cycles; ++c) {
     for (size_t i = 0; i < sentences.size(); ++i) {
@@ -22,30 +30,22 @@ SpeakerTimeline::SpeakerTimeline(const std::vector<std::string>& sentences, doub
       s.sentence = static_cast<int>(i);
       s.cycle = c;
       s.first_sample = length_ + pause;
-      s.take = simulate_take(s.text, repetition_style(r++, seed));
+      const SpeakerStyle style = repetition_style(r++, seed);
+      s.take = simulate_take(s.text, style);
+      rest(length_, s.first_sample);
+      const double start = static_cast<double>(s.first_sample) / 16000;
+      for (ArticulatorySegment a :
+           articulatory_segments(s.take.phonemes, {style.target_variation, style.seed})) {
+        a.centre_s += start;
+        segments.push_back(a);
+      }
       length_ = s.first_sample + static_cast<int64_t>(s.take.audio.size());
       sentences_.push_back(std::move(s));
     }
   }
+  rest(length_, length_ + pause);
   length_ += pause;  // and after the last: the timeline starts, and restarts, at rest
-  // The articulation of every saying (with its own variation, as in its take),
-  // placed on the timeline, and the neutral face every 0.1 s of each pause.
   const double length_s = static_cast<double>(length_) / 16000;
-  std::vector<ArticulatorySegment> segments;
-  double pause_from = 0;
-  int rep = 1;
-  for (const auto& sent : sentences_) {
-    const double start = static_cast<double>(sent.first_sample) / 16000;
-    for (double c = pause_from + 0.05; c < start; c += 0.1) segments.push_back(pause_segment(c));
-    const SpeakerStyle style = repetition_style(rep++, seed);
-    for (ArticulatorySegment a :
-         articulatory_segments(sent.take.phonemes, {style.target_variation, style.seed})) {
-      a.centre_s += start;
-      segments.push_back(a);
-    }
-    pause_from = start + static_cast<double>(sent.take.audio.size()) / 16000;
-  }
-  for (double c = pause_from + 0.05; c < length_s; c += 0.1) segments.push_back(pause_segment(c));
   // The timeline repeats: what lies near one end also shapes the other.
   const size_t n = segments.size();
   for (size_t i = 0; i < n; ++i) {
