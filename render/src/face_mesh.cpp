@@ -40,6 +40,21 @@ std::vector<std::string> split(const std::string& line, char sep) {
   return out;
 }
 
+// Each data row of a feature-point map (CSV with a "fdp,..." header and `#`
+// comments): its fields and "<file>:<line>: " for messages.
+template <class F>
+void for_each_map_row(const std::filesystem::path& path, const char* what, F row) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open the " + what);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#' || line.rfind("fdp,", 0) == 0) continue;
+    row(split(line, ','), path.string() + ":" + std::to_string(n) + ": ");
+  }
+}
+
 struct LoadedMesh {
   FaceModel model;
   std::vector<std::array<unsigned, 3>> faces;
@@ -91,15 +106,7 @@ FaceModel load_face_mesh(const std::filesystem::path& mesh, const std::filesyste
   FaceModel& m = loaded.model;
   const auto& faces = loaded.faces;
   // The feature-point map: fdp,vertex | fdp,face,b0,b1,b2.
-  std::ifstream in(fdp_map);
-  if (!in) throw std::runtime_error(fdp_map.string() + ": cannot open the feature-point map");
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty() || line[0] == '#' || line.rfind("fdp,", 0) == 0) continue;
-    const auto f = split(line, ',');
-    const std::string where = fdp_map.string() + ":" + std::to_string(n) + ": ";
+  for_each_map_row(fdp_map, "feature-point map", [&](const auto& f, const std::string& where) {
     try {
       if (f.size() == 2) {
         const auto v = std::stoul(f[1]);
@@ -118,7 +125,7 @@ FaceModel load_face_mesh(const std::filesystem::path& mesh, const std::filesyste
       throw std::runtime_error(
           where + "expected fdp,vertex or fdp,face,b0,b1,b2 with indices inside the mesh");
     }
-  }
+  });
   infer_regions(m, fdp_map);
   return m;
 }
@@ -150,30 +157,19 @@ FaceModel load_face_mesh_with_landmarks(const std::filesystem::path& mesh,
           b[0] * m.positions[f[0]] + b[1] * m.positions[f[1]] + b[2] * m.positions[f[2]];
     }
   }
-  std::ifstream in(landmark_map);
-  if (!in) throw std::runtime_error(landmark_map.string() + ": cannot open the landmark map");
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty() || line[0] == '#' || line.rfind("fdp,", 0) == 0) continue;
-    const auto f = split(line, ',');
-    if (f.size() != 2)
-      throw std::runtime_error(landmark_map.string() + ":" + std::to_string(n) +
-                               ": expected fdp,landmarks");
+  for_each_map_row(landmark_map, "landmark map", [&](const auto& f, const std::string& where) {
+    if (f.size() != 2) throw std::runtime_error(where + "expected fdp,landmarks");
     glm::vec3 sum(0);
     int count = 0;
     for (const auto& l : split(f[1], '+')) {
       const auto k = static_cast<size_t>(std::stoul(l));
-      if (k >= landmarks.size()) {
-        throw std::runtime_error(landmark_map.string() + ":" + std::to_string(n) + ": landmark " +
-                                 l + " is not in " + embedding.string());
-      }
+      if (k >= landmarks.size())
+        throw std::runtime_error(where + "landmark " + l + " is not in " + embedding.string());
       sum += landmarks[k];
       ++count;
     }
     m.fdp[f[0]] = sum / static_cast<float>(count);
-  }
+  });
   infer_regions(m, landmark_map);
   return m;
 }
