@@ -96,10 +96,7 @@ void run_record(const RecordArgs& a) {
     // The simulated speaker says its script round and round: as an operator
     // waits for the speaker, the take starts half a second before the next
     // sentence the speaker begins, with the face at rest.
-    const auto sample_now = [&] {
-      return (capture::monotonic_ns() - sim_epoch->load()) * speaker->sample_rate_hz() /
-             1'000'000'000LL;
-    };
+    const auto sample_now = [&] { return simulated_sample_now(*sim_epoch, *speaker); };
     const int64_t now = sample_now();
     int64_t start = INT64_MAX;
     for (size_t i = 0; i < speaker->sentences().size(); ++i)

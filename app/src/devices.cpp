@@ -13,6 +13,11 @@
 
 namespace speechface::app {
 
+int64_t simulated_sample_now(const std::atomic<int64_t>& epoch,
+                             const audio::SpeakerTimeline& speaker) {
+  return (capture::monotonic_ns() - epoch.load()) * speaker.sample_rate_hz() / 1'000'000'000LL;
+}
+
 vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s,
                                  bool head_motion, bool chessboard) {
   vision::RigState s;

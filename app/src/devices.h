@@ -47,6 +47,11 @@ struct Devices {
 Devices open_devices(const std::vector<std::string>& cameras, const std::string& microphone,
                      const capture::CameraSettings& settings, const SimulationOptions& sim);
 
+// The sample the simulated speaker is saying now, on the simulated devices'
+// shared clock (`epoch`, set when the first of them started).
+int64_t simulated_sample_now(const std::atomic<int64_t>& epoch,
+                             const audio::SpeakerTimeline& speaker);
+
 // The simulated rig's state at time t: the speaker's lips, a gentle sway and,
 // when `chessboard`, the operator's board waved before the face.
 vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s,

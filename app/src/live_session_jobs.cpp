@@ -77,8 +77,7 @@ void LiveSession::record_take() {
     // differently: wait for the next saying of this sentence not recorded yet
     // (any, once all are), with half a second of neutral face before it.
     const audio::SpeakerTimeline& t = *devices_.speaker;
-    const int64_t epoch = devices_.sim_epoch->load();
-    const int64_t now = (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL;
+    const int64_t now = simulated_sample_now(*devices_.sim_epoch, t);
     const int64_t lead = 8000, tail = 4800;
     const audio::TimelineSentence* chosen = nullptr;
     int64_t start = 0;
@@ -95,7 +94,7 @@ void LiveSession::record_take() {
     sim_cycles_used_[sentence].insert(chosen->cycle);  // the job thread's alone
     const auto& s = *chosen;
     log("waiting for the speaker to start \"" + info.sentence + "\"");
-    while (running_ && (capture::monotonic_ns() - epoch) * 16000 / 1'000'000'000LL < start) {
+    while (running_ && simulated_sample_now(*devices_.sim_epoch, t) < start) {
       std::this_thread::sleep_for(5ms);
       std::lock_guard lock(mutex_);
       if (!scripted_recording_) {  // stopped before it began: nothing recorded
