@@ -15,6 +15,7 @@ add_module(capture
     src/audio_clock.cpp
     src/av_ring.cpp
     src/csv.cpp
+    src/device_clock.cpp
     src/frame.cpp
     src/replay_camera.cpp
     src/sentence_script.cpp

@@ -10,6 +10,8 @@ extern "C" {
 #include <ctime>
 #include <stdexcept>
 
+#include "capture/device_clock.h"
+
 namespace speechface::capture {
 namespace {
 
@@ -156,7 +158,9 @@ class AravisCamera : public Camera {
     const ArvBufferStatus status = arv_buffer_get_status(buffer);
     out.info.device_t_ns = static_cast<int64_t>(arv_buffer_get_timestamp(buffer));
     const auto system_ns = static_cast<int64_t>(arv_buffer_get_system_timestamp(buffer));
-    out.info.t_ns = system_ns > 0 ? system_ns - clock_offset_ns_ : monotonic_ns();
+    // Device time on the host clock: the arrival time without its jitter.
+    out.info.t_ns = device_clock_.host_time(
+        out.info.device_t_ns, system_ns > 0 ? system_ns - clock_offset_ns_ : monotonic_ns());
     out.info.sequence = unwrap(arv_buffer_get_frame_id(buffer));
     if (status == ARV_BUFFER_STATUS_SUCCESS) {
       size_t size = 0;
@@ -261,6 +265,7 @@ class AravisCamera : public Camera {
   SwsContext* sws_ = nullptr;
   CameraDescription description_;
   int64_t clock_offset_ns_ = 0;
+  DeviceClock device_clock_;
   bool have_id_ = false;
   uint64_t last_seq_ = 0;
   int silent_ms_ = 0;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include "capture/take.h"
@@ -56,33 +57,51 @@ bool is_fake_pattern(const capture::Image& img) {
   return true;
 }
 
-// Frame slots the source itself skipped (Aravis's fake camera stalls ~100 ms
-// when a control packet meets a frame deadline: AravisProject/aravis#1089),
-// from its frame timestamps.
-struct SourceSkips {
-  int64_t slots = 0;   // frame slots skipped
-  int64_t stalls = 0;  // times it stalled
-};
+// The fake camera sleeps to the next multiple of its frame period of real
+// time (16 666 µs at 60 fps) and stamps each frame as it fills it, so a frame's
+// period is floor(device time / period): one grid for both cameras, which run
+// on this machine's clock. It also skips periods of its own when it stalls
+// (~100 ms when a control packet meets a frame deadline: AravisProject/aravis#1089).
+constexpr int64_t kFakePeriodNs = 16'666'000;
 
-// Frame periods skipped between successive times.
-SourceSkips skipped_periods(const std::vector<int64_t>& t_ns, double fps) {
-  SourceSkips s;
-  for (size_t i = 1; i < t_ns.size(); ++i) {
-    const int64_t k = std::max<int64_t>(
-        0, std::llround(static_cast<double>(t_ns[i] - t_ns[i - 1]) * fps / 1e9) - 1);
-    s.slots += k;
-    s.stalls += k > 0;
-  }
-  return s;
+int64_t fake_period(const capture::FrameRecord& f) {
+  return f.device_t_ns / kFakePeriodNs;
 }
 
-SourceSkips source_skipped_slots(const std::vector<capture::FrameRecord>& frames, int camera,
-                                 double fps) {
-  std::vector<int64_t> t;
-  for (const auto& f : frames) {
-    if (f.camera == camera) t.push_back(f.t_ns);
+// A fake camera scheduled late stamps its frame well into the period: its
+// timestamp no longer says which period it belongs to, nor where to pair it.
+bool stamped_late(const capture::FrameRecord& f) {
+  return f.device_t_ns % kFakePeriodNs > kFakePeriodNs / 4;
+}
+
+struct PeriodCount {
+  int64_t periods = 0;    // periods in which some camera sent a frame
+  int64_t both = 0;       // ...in which both did
+  int64_t late = 0;       // frames stamped late
+  int64_t mispaired = 0;  // slots pairing frames of two different periods
+  int64_t repeats = 0;    // a camera's frames in a period it already had one in
+};
+
+PeriodCount count_periods(const capture::TakeReader& take) {
+  PeriodCount n;
+  std::map<int64_t, int> cameras;                         // period → bit per camera
+  std::map<std::pair<int, uint64_t>, int64_t> period_of;  // (camera, sequence) → period
+  for (const auto& f : take.frames()) {
+    const int bit = 1 << f.camera;
+    n.repeats += (cameras[fake_period(f)] & bit) != 0;
+    cameras[fake_period(f)] |= bit;
+    period_of[{f.camera, f.sequence}] = fake_period(f);
+    n.late += stamped_late(f);
   }
-  return skipped_periods(t, fps);
+  n.periods = static_cast<int64_t>(cameras.size());
+  for (const auto& [period, bits] : cameras) n.both += bits == 3;
+  for (const auto& slot : take.slots()) {
+    if (slot.sequence[0] >= 0 && slot.sequence[1] >= 0) {
+      n.mispaired += period_of[{0, static_cast<uint64_t>(slot.sequence[0])}] !=
+                     period_of[{1, static_cast<uint64_t>(slot.sequence[1])}];
+    }
+  }
+  return n;
 }
 
 struct Recorded {
@@ -146,22 +165,21 @@ TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
     }
     EXPECT_EQ(static_cast<int64_t>(last - first + 1), n) << "camera " << c;
     EXPECT_EQ(s.cameras[static_cast<size_t>(c)].missing, 0);
-    // ...and with the periods the fake camera itself skipped, the take holds
-    // 600 ± 1 frames (periods both cameras skipped have no slot of the 600).
-    const int64_t skipped = source_skipped_slots(take.frames(), c, 60.0).slots;
-    std::vector<int64_t> slot_t;
-    for (const auto& sl : take.slots()) slot_t.push_back(sl.t_ns);
-    const int64_t no_slot = skipped_periods(slot_t, 60.0).slots;
-    EXPECT_NEAR(static_cast<double>(n + skipped - no_slot), 600.0, 1.0)
-        << "camera " << c << ": " << n << " frames, " << skipped
-        << " periods skipped by the source, " << no_slot << " of them by both cameras";
     RecordProperty("camera" + std::to_string(c) + "_frames", std::to_string(n));
   }
-  // Every slot pairs, except where one camera's source skipped (its partner is alone).
-  const int64_t unpaired = s.slots - s.pairs;
-  const SourceSkips a = source_skipped_slots(take.frames(), 0, 60.0);
-  const SourceSkips b = source_skipped_slots(take.frames(), 1, 60.0);
-  EXPECT_LE(unpaired, a.slots + b.slots + a.stalls + b.stalls + 1);
+  // ...and the 600 slots are the 600 frame periods the cameras sent in, each
+  // pairing the two cameras' frames of one period where both sent one (the
+  // frames carry the cameras' own timestamps on the host clock, so a frame
+  // that arrives late still pairs). Only frames the fake camera itself stamped
+  // late may land a slot off.
+  const PeriodCount p = count_periods(take);
+  EXPECT_EQ(p.repeats, 0);
+  EXPECT_NEAR(static_cast<double>(p.periods), 600.0, static_cast<double>(p.late));
+  EXPECT_NEAR(static_cast<double>(s.pairs), static_cast<double>(p.both),
+              static_cast<double>(p.late));
+  EXPECT_LE(p.mispaired, p.late);
+  RecordProperty("periods_with_both_cameras", std::to_string(p.both));
+  RecordProperty("frames_stamped_late", std::to_string(p.late));
   // Every kept frame is the camera's pattern, bit for bit.
   capture::FrameRecord rec;
   capture::Image img;

@@ -43,7 +43,9 @@ struct Image {
 struct FrameInfo {
   int camera = -1;           // index in the rig: 0 left, 1 right
   uint64_t sequence = 0;     // the device's frame counter (gaps mean drops)
-  int64_t t_ns = 0;          // CLOCK_MONOTONIC at capture, stamped by our capture thread
+  // CLOCK_MONOTONIC at capture: the device's timestamp on that clock where it
+  // has one (DeviceClock), else stamped on arrival by our capture thread.
+  int64_t t_ns = 0;
   int64_t device_t_ns = -1;  // the device's own timestamp, or -1 when it has none
   FrameStatus status = FrameStatus::kInvalid;
 };
