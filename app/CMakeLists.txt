@@ -16,6 +16,7 @@ add_library(speechface_app STATIC
   src/cmd_export.cpp
   src/image_file.cpp
   src/marker_fap_file.cpp
+  src/memory_policy.cpp
   src/cmd_inspect.cpp
   src/cmd_record.cpp
   src/devices.cpp

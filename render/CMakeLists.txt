@@ -12,10 +12,12 @@ add_module(render
     src/face_renderer.cpp
     src/fap_deformer.cpp
     src/fap_file.cpp
+    src/gl_program.cpp
     src/lip_faps.cpp
     src/marker_faps.cpp
     src/mpeg4.cpp
     src/offscreen.cpp
+    src/scene_framebuffer.cpp
     src/texture_target.cpp
   PUBLIC
     glm::glm

@@ -6,8 +6,10 @@
 #include <exception>
 
 #include "commands.h"
+#include "memory_policy.h"
 
 int main(int argc, char** argv) {
+  speechface::app::keep_freed_memory_for_reuse();
   CLI::App app{
       "speechface: speech-driven facial animation (Kakumanu et al., PUI 2001).\n"
       "Run `speechface CMD --help` for the options of a command.",

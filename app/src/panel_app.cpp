@@ -93,7 +93,7 @@ int run_panel(const PanelAppOptions& o) {
   const render::FaceModel face = render::make_default_face(0.55f);  // light for software GL
   render::FaceRenderer renderer(face, asset_path("shaders"));
   const render::FapDeformer deformer(face);
-  render::TextureTarget target(400, 460);  // scaled up by the panel
+  render::TextureTarget target(400, 460, render::live_antialiasing());  // scaled up by the panel
   ui::OperatorPanel panel;
   ui::PanelSnapshot snap;
   std::vector<ui::PanelCommand> commands;

@@ -6,38 +6,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
+#include "gl_program.h"
 
 namespace speechface::render {
-namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  if (!in)
-    throw std::runtime_error(p.string() + ": cannot read the shader (is SPEECHFACE_ASSETS right?)");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-GLuint compile(GLenum type, const std::string& source, const std::filesystem::path& name) {
-  const GLuint s = glCreateShader(type);
-  const char* src = source.c_str();
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(name.string() + ": shader does not compile:\n" + log);
-  }
-  return s;
-}
-
-}  // namespace
 
 void compute_normals(const std::vector<glm::vec3>& p, const std::vector<unsigned>& t,
                      std::vector<glm::vec3>& n) {
@@ -66,19 +37,9 @@ FaceRenderer::FaceRenderer(const FaceModel& model, const std::filesystem::path& 
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.model = model;
-  const GLuint vs =
-      compile(GL_VERTEX_SHADER, slurp(shader_dir / "face.vert"), shader_dir / "face.vert");
-  const GLuint fs =
-      compile(GL_FRAGMENT_SHADER, slurp(shader_dir / "face.frag"), shader_dir / "face.frag");
-  s.program = glCreateProgram();
-  glAttachShader(s.program, vs);
-  glAttachShader(s.program, fs);
-  glLinkProgram(s.program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("face shaders do not link");
+  s.program =
+      link_program(read_shader(shader_dir / "face.vert"), read_shader(shader_dir / "face.frag"),
+                   (shader_dir / "face.{vert,frag}").string());
   glGenVertexArrays(1, &s.vao);
   glBindVertexArray(s.vao);
   auto buffer = [&](GLuint& b, GLuint location, int size, const void* data, size_t bytes,

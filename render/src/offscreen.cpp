@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "scene_framebuffer.h"
+
 namespace speechface::render {
 namespace {
 
@@ -38,10 +40,12 @@ void ensure_glfw() {
 struct OffscreenContext::Impl {
   GLFWwindow* window = nullptr;
   int width = 0, height = 0;
-  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, fbo = 0, colour = 0;
+  std::unique_ptr<SceneFramebuffer> scene;
+  GLuint fbo = 0, colour = 0;  // the finished image, read back
+  std::vector<uint8_t> rgba;   // bottom row first (reused: no page faults per frame)
 };
 
-OffscreenContext::OffscreenContext(int width, int height, int samples)
+OffscreenContext::OffscreenContext(int width, int height, Antialiasing antialiasing)
     : impl_(std::make_unique<Impl>()) {
   ensure_glfw();
   Impl& s = *impl_;
@@ -57,20 +61,11 @@ OffscreenContext::OffscreenContext(int width, int height, int samples)
     throw std::runtime_error("cannot create an OpenGL 3.3 core context (" + glfw_error + ")");
   }
   glfwMakeContextCurrent(s.window);
-  glGenFramebuffers(1, &s.msaa_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, s.msaa_fbo);
-  glGenRenderbuffers(1, &s.msaa_colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_colour);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_RGBA8, width,
-                                   height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s.msaa_colour);
-  glGenRenderbuffers(1, &s.msaa_depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_DEPTH_COMPONENT24,
-                                   width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s.msaa_depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("offscreen framebuffer is incomplete");
+  try {
+    s.scene = std::make_unique<SceneFramebuffer>(width, height, antialiasing);
+  } catch (...) {
+    glfwDestroyWindow(s.window);
+    throw;
   }
   glGenFramebuffers(1, &s.fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
@@ -78,16 +73,15 @@ OffscreenContext::OffscreenContext(int width, int height, int samples)
   glBindRenderbuffer(GL_RENDERBUFFER, s.colour);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s.colour);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 OffscreenContext::~OffscreenContext() {
   Impl& s = *impl_;
   if (!s.window) return;
   glfwMakeContextCurrent(s.window);
-  glDeleteFramebuffers(1, &s.msaa_fbo);
+  s.scene.reset();
   glDeleteFramebuffers(1, &s.fbo);
-  glDeleteRenderbuffers(1, &s.msaa_colour);
-  glDeleteRenderbuffers(1, &s.msaa_depth);
   glDeleteRenderbuffers(1, &s.colour);
   glfwDestroyWindow(s.window);
 }
@@ -101,29 +95,30 @@ int OffscreenContext::height() const {
 
 void OffscreenContext::begin() {
   glfwMakeContextCurrent(impl_->window);
-  glBindFramebuffer(GL_FRAMEBUFFER, impl_->msaa_fbo);
+  impl_->scene->bind();
 }
 
 RgbImage OffscreenContext::finish() {
   Impl& s = *impl_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.fbo);
-  glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
+  s.scene->resolve_into(s.fbo);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
   RgbImage img;
   img.width = s.width;
   img.height = s.height;
   img.pixels.resize(static_cast<size_t>(s.width) * s.height * 3);
+  // RGBA is the framebuffer's own layout: Mesa copies it out without a
+  // conversion pass; the flip to top-row-first RGB is one pass here.
+  s.rgba.resize(static_cast<size_t>(s.width) * s.height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<uint8_t> flipped(img.pixels.size());
-  glReadPixels(0, 0, s.width, s.height, GL_RGB, GL_UNSIGNED_BYTE, flipped.data());
-  const size_t row = static_cast<size_t>(s.width) * 3;
+  glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, s.rgba.data());
   for (int y = 0; y < s.height; ++y) {
-    std::copy(
-        flipped.begin() + static_cast<std::ptrdiff_t>(row * static_cast<size_t>(s.height - 1 - y)),
-        flipped.begin() + static_cast<std::ptrdiff_t>(row * static_cast<size_t>(s.height - y)),
-        img.pixels.begin() + static_cast<std::ptrdiff_t>(row * static_cast<size_t>(y)));
+    const uint8_t* src = s.rgba.data() + static_cast<size_t>(s.height - 1 - y) * s.width * 4;
+    uint8_t* dst = img.pixels.data() + static_cast<size_t>(y) * s.width * 3;
+    for (int x = 0; x < s.width; ++x, src += 4, dst += 3) {
+      dst[0] = src[0];
+      dst[1] = src[1];
+      dst[2] = src[2];
+    }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return img;

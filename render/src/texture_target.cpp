@@ -2,24 +2,14 @@
 
 #include <epoxy/gl.h>
 
-#include <stdexcept>
+#include "scene_framebuffer.h"
 
 namespace speechface::render {
 
-TextureTarget::TextureTarget(int width, int height) : width_(width), height_(height) {
-  glGenFramebuffers(1, &msaa_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-  glGenRenderbuffers(1, &msaa_colour_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
-  glGenRenderbuffers(1, &msaa_depth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("face view framebuffer is incomplete");
-  }
+TextureTarget::TextureTarget(int width, int height, Antialiasing antialiasing)
+    : width_(width),
+      height_(height),
+      scene_(std::make_unique<SceneFramebuffer>(width, height, antialiasing)) {
   glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
@@ -32,22 +22,16 @@ TextureTarget::TextureTarget(int width, int height) : width_(width), height_(hei
 }
 
 TextureTarget::~TextureTarget() {
-  glDeleteFramebuffers(1, &msaa_fbo_);
   glDeleteFramebuffers(1, &fbo_);
-  glDeleteRenderbuffers(1, &msaa_colour_);
-  glDeleteRenderbuffers(1, &msaa_depth_);
   glDeleteTextures(1, &texture_);
 }
 
 void TextureTarget::begin() {
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  scene_->bind();
 }
 
 void TextureTarget::end() {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  scene_->resolve_into(fbo_);
 }
 
 }  // namespace speechface::render

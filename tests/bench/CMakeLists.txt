@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 add_library(speechface_bench_main STATIC bench_main.cpp)
-target_link_libraries(speechface_bench_main PUBLIC benchmark::benchmark)
+target_link_libraries(speechface_bench_main PUBLIC benchmark::benchmark speechface_app)
 target_include_directories(speechface_bench_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 speechface_warnings(speechface_bench_main)
 

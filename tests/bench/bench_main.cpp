@@ -1,4 +1,5 @@
-// main() for the bench binaries: runs the benchmarks with a reporter that
+// main() for the bench binaries: keeps freed memory as the application does,
+// runs the benchmarks with a reporter that
 // keeps each one's real time per iteration, then prints the declared ratios.
 #include <benchmark/benchmark.h>
 
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "bench_ratio.h"
+#include "memory_policy.h"
 
 namespace speechface::bench {
 namespace {
@@ -44,6 +46,7 @@ void report_ratio(const std::string& label, const std::string& measured,
 }  // namespace speechface::bench
 
 int main(int argc, char** argv) {
+  speechface::app::keep_freed_memory_for_reuse();  // as the application does
   benchmark::Initialize(&argc, argv);
   speechface::bench::KeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

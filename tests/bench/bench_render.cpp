@@ -1,11 +1,13 @@
 // Render target (issue 5): frame time of the face offscreen at 1280×720
-// (target: 60 fps even on Mesa's software renderer). Run under a display
-// (./run.sh bench uses Xvfb when there is none). Baseline in the same process:
-// clearing and reading back an empty 1280×720 frame, the fixed cost of any
-// offscreen frame.
+// (target: 60 fps even on Mesa's software renderer), as the live face renders
+// on software GL (no antialiasing) and as offline rendering does (4×
+// multisampling; antialiasing.h). Run under a display (./run.sh bench uses Xvfb when there is
+// none). Baseline in the same process: clearing and reading back an empty
+// 1280×720 frame, the fixed cost of any offscreen frame.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <map>
 
 #include "bench_ratio.h"
 #include "render/face_renderer.h"
@@ -19,14 +21,14 @@ namespace {
 
 struct Setup {
   int width, height;
-  std::unique_ptr<OffscreenContext> ctx;
+  std::unique_ptr<OffscreenContext> ctx;  // first: the renderer needs its context
   FaceModel face = make_default_face();
   std::unique_ptr<FaceRenderer> renderer;
   std::unique_ptr<FapDeformer> deformer;
   std::string error;
-  Setup(int w, int h) : width(w), height(h) {
+  Setup(int w, int h, Antialiasing aa) : width(w), height(h) {
     try {
-      ctx = std::make_unique<OffscreenContext>(w, h);
+      ctx = std::make_unique<OffscreenContext>(w, h, aa);
       renderer = std::make_unique<FaceRenderer>(face, test::assets_dir() / "shaders");
       deformer = std::make_unique<FapDeformer>(face);
     } catch (const std::exception& e) {
@@ -35,16 +37,24 @@ struct Setup {
   }
 };
 
-Setup& setup(int height = 720) {
-  static Setup hd(1280, 720), half(640, 360);
-  return height == 720 ? hd : half;
+// One per (height, antialiasing); arg 1 of the benchmarks: 0 none (the live face on software
+// GL), 1 4× multisampling (offline, and live on a GPU).
+Setup& setup(int height = 720, int aa = 0) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Setup>> setups;
+  auto& s = setups[{height, aa}];
+  if (!s) {
+    s = std::make_unique<Setup>(height * 16 / 9, height,
+                                aa == 0 ? Antialiasing::kNone : Antialiasing::kMultisample4);
+  }
+  return *s;
 }
 
 const float kBg[3] = {0.2f, 0.2f, 0.25f};
 
 void BM_FaceFrame_Deform_Draw_Readback(benchmark::State& state) {
-  Setup& s = setup(static_cast<int>(state.range(0)));
+  Setup& s = setup(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   if (!s.error.empty()) return state.SkipWithError(s.error.c_str());
+  state.SetLabel(state.range(1) == 0 ? "no AA (live, software GL)" : "4x MSAA (offline)");
   std::vector<glm::vec3> p;
   FaceView v;
   v.width = s.width;
@@ -65,8 +75,9 @@ void BM_FaceFrame_Deform_Draw_Readback(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FaceFrame_Deform_Draw_Readback)
-    ->Arg(720)
-    ->Arg(360)
+    ->Args({720, 0})
+    ->Args({720, 1})
+    ->Args({360, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
@@ -95,9 +106,12 @@ void BM_Baseline_EmptyFrame_Readback(benchmark::State& state) {
 BENCHMARK(BM_Baseline_EmptyFrame_Readback)->Unit(benchmark::kMillisecond);
 
 const bool kRatios = [] {
-  bench::report_ratio("face frame / empty frame",
-                      "BM_FaceFrame_Deform_Draw_Readback/720/min_time:2.000",
+  bench::report_ratio("face frame, live (no AA) / empty frame",
+                      "BM_FaceFrame_Deform_Draw_Readback/720/0/min_time:2.000",
                       "BM_Baseline_EmptyFrame_Readback", "face frame under 16.7 ms (60 fps)");
+  bench::report_ratio("face frame, 4x MSAA / empty frame",
+                      "BM_FaceFrame_Deform_Draw_Readback/720/1/min_time:2.000",
+                      "BM_Baseline_EmptyFrame_Readback", "none (offline rendering)");
   return true;
 }();
 

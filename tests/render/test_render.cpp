@@ -74,5 +74,62 @@ TEST(Render, OpenJawChangesTheMouthNotTheEyes) {
   EXPECT_GT(difference(neutral, speak, 0.38, 0.62, 0.62, 0.78), 5.0);
 }
 
+// The live face on software GL draws one sample per pixel (antialiasing.h):
+// the same picture as the multisampled one wherever the image is smooth, and
+// hard edges where the multisampled one blends.
+TEST(Render, WithoutMultisamplingOnlyTheEdgesDiffer) {
+  std::unique_ptr<OffscreenContext> msaa, plain;
+  try {
+    msaa = std::make_unique<OffscreenContext>(320, 360, Antialiasing::kMultisample4);
+    plain = std::make_unique<OffscreenContext>(320, 360, Antialiasing::kNone);
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << e.what();
+  }
+  const FaceModel m = make_default_face();
+  const float bg[3] = {0.2f, 0.2f, 0.25f};
+  FaceView view;
+  view.width = 320;
+  view.height = 360;
+  auto shot = [&](OffscreenContext& ctx) {
+    ctx.begin();  // current first: each context has its own GL objects
+    FaceRenderer r(m, test::assets_dir() / "shaders");
+    r.draw(view, bg);
+    return ctx.finish();
+  };
+  const RgbImage a = shot(*msaa), b = shot(*plain);
+  const auto dir = test::fresh_temp_dir("render-aa");
+  write_png(dir / "multisampled.png", a);
+  write_png(dir / "single_sample.png", b);
+  RecordProperty("pictures", dir.string());
+  const auto at = [](const RgbImage& im, int x, int y, int c) {
+    return int(im.pixels[(static_cast<size_t>(y) * im.width + x) * 3 + c]);
+  };
+  int smooth = 0, smooth_same = 0, edges = 0, edges_blended = 0;
+  for (int y = 1; y + 1 < a.height; ++y) {
+    for (int x = 1; x + 1 < a.width; ++x) {
+      int lo = 255, hi = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          lo = std::min(lo, at(b, x + dx, y + dy, 1));
+          hi = std::max(hi, at(b, x + dx, y + dy, 1));
+        }
+      }
+      const int diff = std::abs(at(a, x, y, 1) - at(b, x, y, 1));
+      if (hi - lo < 6) {
+        ++smooth;
+        smooth_same += diff <= 2;
+      } else if (hi - lo > 40) {
+        ++edges;
+        edges_blended += diff > 8;
+      }
+    }
+  }
+  ASSERT_GT(edges, 200) << "the face's outline";
+  EXPECT_GT(static_cast<double>(smooth_same) / smooth, 0.995);
+  EXPECT_GT(static_cast<double>(edges_blended) / edges, 0.08);  // ~1 in 3 straddles the edge
+  RecordProperty("edge_pixels_blended_by_msaa",
+                 std::to_string(edges_blended) + " of " + std::to_string(edges));
+}
+
 }  // namespace
 }  // namespace speechface::render

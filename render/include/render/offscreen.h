@@ -1,5 +1,5 @@
 // Offscreen OpenGL 3.3 core rendering: a hidden GLFW window provides the
-// context, a framebuffer (multisampled when samples > 1) the image. Needs an X display (under
+// context, a scene framebuffer (antialiasing.h) the image. Needs an X display (under
 // CI: xvfb-run); throws saying so when there is none. One per thread.
 #pragma once
 
@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 #include <vector>
+
+#include "render/antialiasing.h"
 
 namespace speechface::render {
 
@@ -17,16 +19,16 @@ struct RgbImage {
 
 class OffscreenContext {
  public:
-  OffscreenContext(int width, int height, int samples = 4);
+  OffscreenContext(int width, int height, Antialiasing antialiasing = Antialiasing::kMultisample4);
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
   int width() const;
   int height() const;
-  // Binds the multisampled framebuffer for drawing.
+  // Makes the context current and binds the scene framebuffer for drawing.
   void begin();
-  // Resolves and reads back what was drawn since begin().
+  // Antialiases and reads back what was drawn since begin().
   RgbImage finish();
 
  private:
