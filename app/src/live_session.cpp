@@ -20,13 +20,19 @@ using namespace std::chrono_literals;
 
 namespace {
 
-void to_rgb(const capture::Image& img, std::vector<uint8_t>& rgb) {
-  rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
-  if (img.format == capture::PixelFormat::kRgb8) {
-    std::copy(img.pixels.begin(), img.pixels.end(), rgb.begin());
-  } else {
-    for (size_t i = 0; i < img.pixels.size(); ++i)
-      rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = img.pixels[i];
+// The panel's picture as RGBA: the texture layout that uploads without a
+// conversion (on Mesa's software renderer an RGB upload converts every pixel
+// on the UI thread).
+void to_rgba(const capture::Image& img, std::vector<uint8_t>& rgba) {
+  const size_t n = static_cast<size_t>(img.width) * img.height;
+  rgba.resize(n * 4);
+  const bool colour = img.format == capture::PixelFormat::kRgb8;
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* p = img.pixels.data() + (colour ? 3 * i : i);
+    rgba[4 * i] = p[0];
+    rgba[4 * i + 1] = p[colour ? 1 : 0];
+    rgba[4 * i + 2] = p[colour ? 2 : 0];
+    rgba[4 * i + 3] = 255;
   }
 }
 
@@ -199,7 +205,7 @@ void LiveSession::vision_loop() {
     for (int c = 0; c < 2; ++c) {
       if (!slot.has_frame[c]) continue;
       truth_[c] = std::move(truth[c]);
-      to_rgb(slot.frames[c].image, rgb_[c]);
+      to_rgba(slot.frames[c].image, rgba_[c]);
       img_w_[c] = slot.frames[c].image.width;
       img_h_[c] = slot.frames[c].image.height;
       ++img_version_[c];

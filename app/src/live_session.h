@@ -94,8 +94,9 @@ class LiveSession {
   std::optional<vision::StereoCalibration> pending_calibration_;  // for the vision worker to take
   std::string calibration_summary_;
   std::deque<ui::PanelCommand> vision_commands_;
-  std::vector<uint8_t> rgb_[2];     // newest pictures, RGB
-  std::vector<uint8_t> ui_rgb_[2];  // the copy the panel reads
+  std::vector<uint8_t> rgba_[2];     // newest pictures, RGBA
+  std::vector<uint8_t> ui_rgba_[2];  // the copy the panel reads
+  uint64_t ui_version_[2] = {0, 0};  // the picture ui_rgba_ holds
   int img_w_[2] = {0, 0}, img_h_[2] = {0, 0};
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];

@@ -42,10 +42,13 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   for (const auto& m : markers_.markers()) s.marker_names.push_back(m.fdp + " " + m.prompt);
   for (int c = 0; c < 2; ++c) {
     ui::CameraImage& v = s.views[c];
-    ui_rgb_[c] = rgb_[c];
+    if (ui_version_[c] != img_version_[c]) {  // copy a new picture only
+      ui_rgba_[c] = rgba_[c];
+      ui_version_[c] = img_version_[c];
+    }
     v.width = img_w_[c];
     v.height = img_h_[c];
-    v.rgb = ui_rgb_[c].empty() ? nullptr : ui_rgb_[c].data();
+    v.rgba = ui_rgba_[c].empty() ? nullptr : ui_rgba_[c].data();
     v.version = img_version_[c];
     v.markers.clear();
     for (const auto& o : observations_[c]) {

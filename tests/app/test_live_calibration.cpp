@@ -37,8 +37,8 @@ TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
   o.live_on_start = false;
   app::LiveSession session(o);
   ui::PanelSnapshot snap = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.views[0].rgb && s.views[1].rgb; }, 30s);
-  ASSERT_TRUE(snap.views[0].rgb && snap.views[1].rgb) << "the virtual cameras show nothing";
+      session, [](const ui::PanelSnapshot& s) { return s.views[0].rgba && s.views[1].rgba; }, 30s);
+  ASSERT_TRUE(snap.views[0].rgba && snap.views[1].rgba) << "the virtual cameras show nothing";
   const vision::HeldChessboard board;
   EXPECT_EQ(snap.board_cols, board.inner_cols);
   EXPECT_DOUBLE_EQ(snap.board_square_mm, board.square_mm);

@@ -40,8 +40,11 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   const float left_w = 430, right_w = std::max(340.0f, size.x * 0.27f);
   const float mid_w = size.x - left_w - right_w;
-  const ImGuiWindowFlags fixed =
-      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+  // The four windows tile the screen, so they draw no background of their own:
+  // the window's clear is it (PanelWindow::render). A blended full-screen pass
+  // is most of a frame's fill on software OpenGL.
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBackground;
 
   ImGui::SetNextWindowPos({0, 0});
   ImGui::SetNextWindowSize({left_w, size.y});

@@ -16,7 +16,7 @@ namespace speechface::ui::detail {
 namespace {
 
 void upload(CameraViewState& v, const CameraImage& img) {
-  if (!img.rgb || img.version == v.uploaded_version) return;
+  if (!img.rgba || img.version == v.uploaded_version) return;
   if (!v.texture) {
     glGenTextures(1, &v.texture);
     glBindTexture(GL_TEXTURE_2D, v.texture);
@@ -26,13 +26,13 @@ void upload(CameraViewState& v, const CameraImage& img) {
   glBindTexture(GL_TEXTURE_2D, v.texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   if (v.tex_w != img.width || v.tex_h != img.height) {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, img.width, img.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 img.rgb);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 img.rgba);
     v.tex_w = img.width;
     v.tex_h = img.height;
   } else {
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, GL_RGB, GL_UNSIGNED_BYTE,
-                    img.rgb);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                    img.rgba);
   }
   v.uploaded_version = img.version;
 }
