@@ -28,16 +28,19 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
   std::filesystem::create_directories(model_dir);
   const audio::Corpus corpus = audio::open_corpus(corpus_dir);
   LipSyncModels out;
-  std::vector<audio::TakeData> takes;
   for (bool causal : {false, true}) {
     const auto path = model_dir / (causal ? "causal.model" : "paper.model");
+    const audio::ModelSettings s =  // the paper's defaults, or their causal twin
+        causal ? audio::causal_settings(audio::ModelSettings{}) : audio::ModelSettings{};
     audio::Model model;
+    bool current = false;  // a model file newer than the corpus, with these settings
     if (up_to_date(path, corpus_dir)) {
       model = audio::load_model(path);
-    } else {
-      audio::ModelSettings s;  // the paper's defaults
-      s.context.causal = causal;
-      if (takes.empty()) takes = audio::load_corpus(corpus, s.features);
+      current = model.settings.describe() == s.describe();
+    }
+    if (!current) {
+      // Each model its own features: the causal one's F0 window is another.
+      const std::vector<audio::TakeData> takes = audio::load_corpus(corpus, s.features);
       std::vector<audio::TrainingTake> train;
       for (const auto& t : takes) train.push_back({t.features, t.targets});
       model = audio::train_model(train, s, takes.front().feature_names, takes.front().param_names);

@@ -39,7 +39,7 @@ audio::ModelSettings ModelOptions::settings() const {
   s.features.kind = audio::parse_feature_kind(features);
   s.context.context = context;
   s.context.step = context == 0 ? 1 : step;
-  s.context.causal = causal;
+  if (causal) s = audio::causal_settings(s);
   s.k = k;
   s.smooth_ms = smooth_ms;
   s.index.kind = audio::parse_index_kind(index);

@@ -40,6 +40,9 @@ void FeatureOptions::check() const {
     throw std::invalid_argument("features: pre-emphasis must be in [0, 1)");
   }
   if (lpc_order < 1 || lpc_order > 64) throw std::invalid_argument("features: lpc order 1..64");
+  if (pitch_window != PitchWindow::kCentred && pitch_window != PitchWindow::kTrailing) {
+    throw std::invalid_argument("features: the pitch window is centred or trailing");
+  }
   const int block = (sample_rate_hz + blocks_per_s - 1) / blocks_per_s;
   if (fft_size < block) {
     throw std::invalid_argument("features: fft_size must hold a whole block (" +
@@ -101,11 +104,14 @@ FeatureExtractor::FeatureExtractor(const FeatureOptions& options)
 FeatureExtractor::~FeatureExtractor() = default;
 
 int64_t FeatureExtractor::history_samples() const {
-  const auto half = static_cast<int64_t>(scratch_->pitch.window_samples() / 2);
-  return std::max<int64_t>(1, half);  // one sample for pre-emphasis, or the pitch window
+  const auto w = static_cast<int64_t>(scratch_->pitch.window_samples());
+  // One sample for pre-emphasis, or the pitch window before the block.
+  if (options_.pitch_window == PitchWindow::kTrailing) return std::max<int64_t>(1, w);
+  return std::max<int64_t>(1, w / 2);
 }
 
 int64_t FeatureExtractor::lookahead_samples() const {
+  if (options_.pitch_window == PitchWindow::kTrailing) return 0;  // it ends with the block
   // The pitch window is centred on the block: it reaches half a window past the
   // centre, i.e. half a window less half the (shortest) block past its end.
   const auto half_window = static_cast<int64_t>(scratch_->pitch.window_samples() / 2);
@@ -156,10 +162,11 @@ void FeatureExtractor::compute_block(const SignalView& signal, int64_t k, float*
     for (size_t i = 0; i < n_spectral; ++i) out[i] = static_cast<float>(s.lpc[i]);
   }
 
-  // Narrow-band F0 on the window centred on the block.
+  // Narrow-band F0 on the window centred on the block, or ending with it.
   const auto w = static_cast<int64_t>(s.pitch_window.size());
-  const int64_t centre = (b + grid_.end(k)) / 2;
-  const int64_t w0 = centre - w / 2;
+  const int64_t w0 = options_.pitch_window == PitchWindow::kTrailing
+                         ? grid_.end(k) - w
+                         : (b + grid_.end(k)) / 2 - w / 2;
   if (w0 >= signal.first && w0 + w <= signal.first + signal.size) {
     std::copy(signal.samples + (w0 - signal.first), signal.samples + (w0 - signal.first) + w,
               s.pitch_window.begin());

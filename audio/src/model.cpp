@@ -19,8 +19,16 @@ void ModelSettings::check() const {
 std::string ModelSettings::describe() const {
   std::ostringstream s;
   s << to_string(features.kind) << ", context " << context.context << " step " << context.step
-    << (context.causal ? " causal" : "") << ", k " << k << ", smooth " << smooth_ms << " ms";
+    << (context.causal ? " causal" : "")
+    << (features.pitch_window == PitchWindow::kTrailing ? ", trailing F0 window" : "") << ", k "
+    << k << ", smooth " << smooth_ms << " ms";
   return s.str();
+}
+
+ModelSettings causal_settings(ModelSettings settings) {
+  settings.context.causal = true;
+  settings.features.pitch_window = PitchWindow::kTrailing;
+  return settings;
 }
 
 Model train_model(std::span<const TrainingTake> takes, const ModelSettings& settings,
@@ -94,7 +102,7 @@ Matrix Predictor::predict_raw(const Matrix& features) const {
 Matrix Predictor::predict(const Matrix& features) const {
   const int window =
       smoothing_window_frames(model_.settings.smooth_ms, model_.settings.features.blocks_per_s);
-  return mean_filter(predict_raw(features), window);
+  return mean_filter(predict_raw(features), window, model_.settings.context.causal);
 }
 
 }  // namespace speechface::audio

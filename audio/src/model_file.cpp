@@ -118,6 +118,7 @@ void put_settings(Writer& w, const ModelSettings& s) {
   w.put<double>(f.pitch.mixed_threshold);
   w.put<double>(f.pitch.silence_dbfs);
   w.put<double>(f.pitch.subharmonic_ratio);
+  w.put<uint8_t>(static_cast<uint8_t>(f.pitch_window));
   w.put<int32_t>(s.context.context);
   w.put<int32_t>(s.context.step);
   w.put<uint8_t>(s.context.causal ? 1 : 0);
@@ -129,7 +130,7 @@ void put_settings(Writer& w, const ModelSettings& s) {
   w.put<int32_t>(s.index.checks);
 }
 
-ModelSettings get_settings(Reader& r) {
+ModelSettings get_settings(Reader& r, uint32_t version) {
   ModelSettings s;
   FeatureOptions& f = s.features;
   f.kind = static_cast<FeatureKind>(r.get<int32_t>());
@@ -146,6 +147,8 @@ ModelSettings get_settings(Reader& r) {
   f.pitch.mixed_threshold = r.get<double>();
   f.pitch.silence_dbfs = r.get<double>();
   f.pitch.subharmonic_ratio = r.get<double>();
+  // Version 1 files predate the trailing window: theirs is centred.
+  if (version >= 2) f.pitch_window = static_cast<PitchWindow>(r.get<uint8_t>());
   f.pitch.sample_rate_hz = f.sample_rate_hz;
   s.context.context = r.get<int32_t>();
   s.context.step = r.get<int32_t>();
@@ -234,7 +237,7 @@ Model load_model(const std::filesystem::path& path) {
   }
   Reader r(body, name);
   Model m;
-  m.settings = get_settings(r);
+  m.settings = get_settings(r, version);
   m.feature_names = r.get_strings();
   m.param_names = r.get_strings();
   m.normalizer.mean = r.get_floats();

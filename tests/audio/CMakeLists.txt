@@ -1,3 +1,5 @@
+find_package(ZLIB REQUIRED)  # test_model_file writes a format-1 file with its checksum
+
 add_library(speechface_synthetic_corpus STATIC ${CMAKE_CURRENT_SOURCE_DIR}/../support/synthetic_corpus.cpp)
 target_include_directories(speechface_synthetic_corpus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(speechface_synthetic_corpus PUBLIC speechface::audio)
@@ -13,4 +15,4 @@ speechface_test(audio_tests
     test_predictor.cpp
     test_simulated_speaker.cpp
     test_streaming.cpp
-  LIBS speechface::audio speechface_synthetic_corpus)
+  LIBS speechface::audio speechface_synthetic_corpus ZLIB::ZLIB)

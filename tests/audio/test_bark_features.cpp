@@ -139,6 +139,30 @@ TEST(Features, OutsideTheSignalCountsAsZero) {
   for (size_t c = 0; c < fx.dims(); ++c) EXPECT_FLOAT_EQ(out[c], whole.values.at(3, c)) << c;
 }
 
+// A causal model's features end with their block: what comes after a block
+// changes nothing in it, and the extractor says it needs no look-ahead.
+TEST(Features, TheTrailingPitchWindowNeedsNothingAfterTheBlock) {
+  FeatureOptions causal;
+  causal.pitch_window = PitchWindow::kTrailing;
+  FeatureExtractor trailing(causal), centred{FeatureOptions{}};
+  EXPECT_EQ(trailing.lookahead_samples(), 0);
+  EXPECT_EQ(centred.lookahead_samples(), 400 - 133);  // half the 50 ms window past the centre
+  auto x = tone(180.0, 3200);
+  const int64_t k = 6;
+  const int64_t end = trailing.grid().end(k);
+  std::vector<float> before(trailing.dims()), after(trailing.dims());
+  std::vector<float> centred_before(centred.dims()), centred_after(centred.dims());
+  const SignalView view{x.data(), 0, static_cast<int64_t>(x.size())};
+  trailing.compute_block(view, k, before.data());
+  centred.compute_block(view, k, centred_before.data());
+  for (size_t i = static_cast<size_t>(end); i < x.size(); ++i) x[i] = 0.0f;  // the future goes
+  trailing.compute_block(view, k, after.data());
+  centred.compute_block(view, k, centred_after.data());
+  for (size_t c = 0; c < trailing.dims(); ++c) EXPECT_EQ(before[c], after[c]) << c;
+  EXPECT_NEAR(before[29], 180.0f, 4.0f);             // F0 of the 50 ms before the block's end
+  EXPECT_NE(centred_before[29], centred_after[29]);  // the centred window saw the future
+}
+
 TEST(Lpc, RecoversAnAutoregressiveProcess) {
   // x(n) = 1.3 x(n−1) − 0.6 x(n−2) + e(n)
   std::mt19937 rng(1);

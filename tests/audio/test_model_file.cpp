@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include "audio/model.h"
 #include "audio/model_file.h"
 #include "test_paths.h"
 
@@ -63,6 +67,44 @@ TEST(ModelFile, RoundTripIsExact) {
   EXPECT_EQ(back.outputs.values, m.outputs.values);
 }
 
+TEST(ModelFile, TheTrailingPitchWindowIsKept) {
+  const auto dir = test::fresh_temp_dir("model-causal");
+  Model m = small_model();
+  m.settings = causal_settings(m.settings);
+  save_model(m, dir / "c.model");
+  const Model back = load_model(dir / "c.model");
+  EXPECT_EQ(back.settings.features.pitch_window, PitchWindow::kTrailing);
+  EXPECT_TRUE(back.settings.context.causal);
+}
+
+// A model file of format 1 (before the pitch window's placement was stored):
+// the file of format 2 without that byte. It loads, centred.
+TEST(ModelFile, FormatOneFilesStillLoad) {
+  const auto dir = test::fresh_temp_dir("model-v1");
+  save_model(small_model(), dir / "v2.model");
+  const std::string v2 = slurp(dir / "v2.model");
+  constexpr size_t kHeader = 8 + 4 + 8;  // magic, version, body size
+  // The byte after kind, rate, blocks, pre-emphasis, bands, order, FFT and the
+  // seven pitch settings.
+  constexpr size_t kPlacement = 4 + 4 + 4 + 8 + 4 + 4 + 4 + 7 * 8;
+  std::string body = v2.substr(kHeader, v2.size() - kHeader - 4);
+  ASSERT_EQ(body[kPlacement], 0);  // centred
+  body.erase(kPlacement, 1);
+  std::string v1 = v2.substr(0, kHeader);
+  v1[8] = 1;
+  const uint64_t size = body.size();
+  std::memcpy(v1.data() + 12, &size, sizeof size);
+  const auto crc = static_cast<uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+  v1 += body;
+  v1.append(reinterpret_cast<const char*>(&crc), sizeof crc);
+  spit(dir / "v1.model", v1);
+  const Model back = load_model(dir / "v1.model");
+  EXPECT_EQ(back.settings.features.pitch_window, PitchWindow::kCentred);
+  EXPECT_EQ(back.settings.k, 3);
+  EXPECT_EQ(back.outputs.values, small_model().outputs.values);
+}
+
 TEST(ModelFile, ForeignTruncatedNewerAndCorruptFilesAreNamed) {
   const auto dir = test::fresh_temp_dir("model-bad");
   save_model(small_model(), dir / "good.model");
@@ -79,11 +121,11 @@ TEST(ModelFile, ForeignTruncatedNewerAndCorruptFilesAreNamed) {
   EXPECT_NE(load_error(dir / "header.model").find("truncated"), std::string::npos);
 
   std::string newer = good;
-  newer[8] = 2;  // format version 2
+  newer[8] = 3;  // format version 3
   spit(dir / "newer.model", newer);
   const std::string e = load_error(dir / "newer.model");
   EXPECT_NE(e.find("newer speechface"), std::string::npos) << e;
-  EXPECT_NE(e.find("format 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("format 3"), std::string::npos) << e;
 
   std::string flipped = good;
   flipped[good.size() - 20] ^= 0x40;

@@ -95,6 +95,13 @@ TEST(Smoothing, FiftyMillisecondsIsThreeFrames) {
   EXPECT_FLOAT_EQ(s.at(1, 0), 1.0f);
   EXPECT_FLOAT_EQ(s.at(2, 0), 2.0f);
   EXPECT_FLOAT_EQ(s.at(4, 0), 1.5f);
+  // Trailing (a causal model's): frames k−2, k−1, k.
+  const Matrix t = mean_filter(m, 3, true);
+  EXPECT_FLOAT_EQ(t.at(0, 0), 0.0f);  // edge: frame 0 alone
+  EXPECT_FLOAT_EQ(t.at(1, 0), 1.5f);
+  EXPECT_FLOAT_EQ(t.at(2, 0), 1.0f);
+  EXPECT_FLOAT_EQ(t.at(3, 0), 2.0f);
+  EXPECT_FLOAT_EQ(t.at(4, 0), 1.0f);
 }
 
 TEST(NeighbourIndex, ExactMatchesBruteForce) {

@@ -12,21 +12,23 @@ namespace speechface::audio {
 namespace {
 
 std::shared_ptr<const Predictor> model_of(const std::filesystem::path& dir, bool causal) {
-  const auto takes = load_corpus(open_corpus(dir), FeatureOptions{});
+  const ModelSettings s = causal ? causal_settings(ModelSettings{}) : ModelSettings{};
+  const auto takes = load_corpus(open_corpus(dir), s.features);
   std::vector<TrainingTake> train;
   for (const auto& t : takes) train.push_back({t.features, t.targets});
-  ModelSettings s;
-  s.context.causal = causal;
   return std::make_shared<Predictor>(
       train_model(train, s, takes[0].feature_names, takes[0].param_names));
 }
 
-TEST(StreamingLipSync, EqualsTheOfflinePredictionBlockForBlock) {
-  const auto dir = test::fresh_temp_dir("stream");
+class StreamingLipSyncModes : public ::testing::TestWithParam<bool> {};
+
+TEST_P(StreamingLipSyncModes, EqualsTheOfflinePredictionBlockForBlock) {
+  const bool causal = GetParam();
+  const auto dir = test::fresh_temp_dir(causal ? "stream-causal-eq" : "stream");
   test::SyntheticCorpusOptions o;
   o.lead_s = 5.0 / 60;
   test::write_synthetic_corpus(dir, o);
-  const auto predictor = model_of(dir, false);
+  const auto predictor = model_of(dir, causal);
   const Waveform w = read_speech(dir / "s2_r3.wav");
   FeatureExtractor fx(predictor->model().settings.features);
   const Matrix offline = predictor->predict(fx.compute(w.samples).values);
@@ -52,19 +54,21 @@ TEST(StreamingLipSync, EqualsTheOfflinePredictionBlockForBlock) {
     }
   }
   // Latency: the pitch window's look-ahead (400 − 133 samples), 5 blocks of
-  // delay line and 1 of smoothing.
-  EXPECT_EQ(live.latency_samples(), 267 + 6 * 266);
+  // delay line and 1 of smoothing; a causal model waits for nothing.
+  EXPECT_EQ(live.latency_samples(), causal ? 0 : 267 + 6 * 266);
 }
+INSTANTIATE_TEST_SUITE_P(PaperAndCausal, StreamingLipSyncModes, ::testing::Bool(),
+                         [](const auto& p) { return p.param ? "Causal" : "Paper"; });
 
 TEST(StreamingLipSync, CausalModeNeedsNoDelayLineLookAhead) {
   const auto dir = test::fresh_temp_dir("stream-causal");
   test::write_synthetic_corpus(dir, {});
   StreamingLipSync live(model_of(dir, true));
-  EXPECT_EQ(live.latency_samples(), 267);  // the pitch window only
+  EXPECT_EQ(live.latency_samples(), 0);  // the pitch window ends with the block
   std::vector<int16_t> pcm(16000, 0);
   std::vector<LivePrediction> out;
   live.push(pcm.data(), pcm.size(), out);
-  EXPECT_NEAR(static_cast<double>(out.size()), 59.0, 1.0);
+  EXPECT_EQ(out.size(), 60u);  // every block of the second, as soon as it ends
 }
 
 }  // namespace

@@ -30,6 +30,10 @@ struct ModelSettings {
   std::string describe() const;
 };
 
+// Settings for a model that looks only back, for live use without look-ahead:
+// the delay line's past taps, and the F0 window that ends with the block.
+ModelSettings causal_settings(ModelSettings settings);
+
 // One take's frames: base features and articulatory targets, the same rows.
 struct TrainingTake {
   Matrix features;

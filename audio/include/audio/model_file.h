@@ -16,7 +16,7 @@
 
 namespace speechface::audio {
 
-inline constexpr unsigned kModelFormatVersion = 1;
+inline constexpr unsigned kModelFormatVersion = 2;  // 2: the pitch window's placement
 
 void save_model(const Model& model, const std::filesystem::path& path);
 Model load_model(const std::filesystem::path& path);
