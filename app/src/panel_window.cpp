@@ -146,10 +146,22 @@ void PanelWindow::present() {
 }
 
 void PanelWindow::pace() {
-  const auto budget = std::chrono::microseconds(16667);
-  const auto spent = std::chrono::steady_clock::now() - frame_start_;
-  if (spent < budget) std::this_thread::sleep_for(budget - spent);
-  frame_start_ = std::chrono::steady_clock::now();
+  // A sleep wakes late (by up to a millisecond on a loaded machine); the next
+  // frame's sleep is that much shorter, so frames that fit in 1/60 s keep
+  // 60 fps instead of losing the oversleep every frame. A swap that waits for
+  // the display has spent the frame already, and nothing is slept.
+  using namespace std::chrono;
+  const auto budget = microseconds(16667);
+  const auto spent = steady_clock::now() - frame_start_;
+  const auto want = budget - spent - oversleep_;
+  oversleep_ = {};
+  if (want > nanoseconds::zero()) {
+    const auto before = steady_clock::now();
+    std::this_thread::sleep_for(want);
+    oversleep_ =
+        std::min<steady_clock::duration>(milliseconds(2), steady_clock::now() - before - want);
+  }
+  frame_start_ = steady_clock::now();
 }
 
 }  // namespace speechface::app

@@ -35,6 +35,7 @@ class PanelWindow {
  private:
   GLFWwindow* window_ = nullptr;
   std::chrono::steady_clock::time_point frame_start_;
+  std::chrono::steady_clock::duration oversleep_{};  // the last sleep's, taken off the next
 };
 
 // True when a window can be opened here (an X or Wayland display answers).
