@@ -31,7 +31,7 @@ SpeakerTimeline::SpeakerTimeline(const std::vector<std::string>& sentences, doub
       s.cycle = c;
       s.first_sample = length_ + pause;
       const SpeakerStyle style = repetition_style(r++, seed);
-      s.take = simulate_take(s.text, style);
+      s.take = simulate_speech(s.text, style);  // the lips come from the whole timeline
       rest(length_, s.first_sample);
       const double start = static_cast<double>(s.first_sample) / 16000;
       for (ArticulatorySegment a :

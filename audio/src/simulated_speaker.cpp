@@ -10,12 +10,17 @@
 
 namespace speechface::audio {
 
-SimulatedTake simulate_take(const std::string& sentence, const SpeakerStyle& style) {
+SimulatedTake simulate_speech(const std::string& sentence, const SpeakerStyle& style) {
   const SynthesisResult speech = synthesize_speech(sentence, style.voice);
   SimulatedTake take;
   take.sample_rate_hz = 16000;
   take.audio = resample(speech.audio.samples, speech.audio.sample_rate_hz, take.sample_rate_hz);
   take.phonemes = speech.phonemes;
+  return take;
+}
+
+SimulatedTake simulate_take(const std::string& sentence, const SpeakerStyle& style) {
+  SimulatedTake take = simulate_speech(sentence, style);
   const double duration = static_cast<double>(take.audio.size()) / take.sample_rate_hz;
   const auto n = static_cast<size_t>(duration * kTrajectoryRateHz) + 1;
   take.t_s.resize(n);

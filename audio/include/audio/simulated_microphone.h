@@ -24,7 +24,7 @@ struct TimelineSentence {
   int sentence = 0;          // its index in the script
   int cycle = 0;             // which time round the script
   int64_t first_sample = 0;  // where it starts in the timeline
-  SimulatedTake take;
+  SimulatedTake take;        // its audio and phonemes (the lips are the timeline's: lips_at)
 };
 
 class SpeakerTimeline {

@@ -32,6 +32,9 @@ struct SpeakerStyle {
 
 // One sentence: audio at 16 kHz and v1..v4 at 60 Hz over its whole length.
 SimulatedTake simulate_take(const std::string& sentence, const SpeakerStyle& style);
+// The same sentence's audio and phonemes only (no t_s, no lips): for a
+// timeline that coarticulates its sentences together.
+SimulatedTake simulate_speech(const std::string& sentence, const SpeakerStyle& style);
 
 // The style of repetition r (1-based) of a session: speaking rate and pitch
 // vary a little between repetitions, from `seed`.
