@@ -19,6 +19,7 @@ add_library(speechface_app STATIC
   src/memory_policy.cpp
   src/cmd_inspect.cpp
   src/cmd_record.cpp
+  src/device_discovery.cpp
   src/devices.cpp
   src/take_report.cpp
   src/cmd_demo_corpus.cpp

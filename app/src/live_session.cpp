@@ -87,6 +87,7 @@ LiveSession::LiveSession(const LiveOptions& options)
   playback_thread_ = std::thread([this] { playback_loop(); });
   if (devices_.rig && options_.place_markers_from_simulation) handle(ui::PlaceAllFromSimulation{});
   if (devices_.rig) post_job("building the demo model", [this] { make_demo_model(); });
+  handle(ui::RescanDevices{});
 }
 
 LiveSession::~LiveSession() {

@@ -22,6 +22,7 @@
 
 #include "audio/streaming_lip_sync.h"
 #include "capture_session.h"
+#include "device_discovery.h"
 #include "devices.h"
 #include "ui/panel_model.h"
 #include "vision/live_face_tracker.h"
@@ -77,6 +78,7 @@ class LiveSession {
                             int inner_rows);
   void calibrate(const ui::RunCalibration& board);
   void refresh_takes();
+  void scan_devices();
   std::filesystem::path next_take_dir(int sentence, int repetition);
   void write_take_init(const std::filesystem::path& take);
 
@@ -116,6 +118,9 @@ class LiveSession {
   std::string model_summary_;
   std::deque<double> latencies_;
   std::condition_variable model_ready_;
+  // devices on this machine
+  FoundDevices found_;
+  bool scanning_ = false;
   // playback
   bool audio_out_ = false;
   std::string audio_out_status_;

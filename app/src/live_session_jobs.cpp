@@ -130,6 +130,18 @@ void LiveSession::record_take() {
   refresh_takes();
 }
 
+void LiveSession::scan_devices() {
+  FoundDevices found;
+  try {
+    found = discover_devices();
+  } catch (const std::exception& e) {
+    log(std::string("looking for devices: ") + e.what());
+  }
+  std::lock_guard lock(mutex_);
+  found_ = std::move(found);
+  scanning_ = false;
+}
+
 void LiveSession::refresh_takes() {
   std::vector<ui::TakeLine> lines;
   const auto root = options_.session_dir / "takes";

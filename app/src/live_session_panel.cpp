@@ -38,6 +38,11 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   s.microphone = line_of(st.microphone, false);
   s.audio_level_db = st.audio_level_db;
   s.drift_ppm = st.audio_drift_ppm;
+  s.found_cameras.clear();
+  for (const auto& d : found_.cameras) s.found_cameras.push_back({d.spec, d.description});
+  s.found_microphones.clear();
+  for (const auto& d : found_.microphones) s.found_microphones.push_back({d.spec, d.description});
+  s.scanning_devices = scanning_;
   s.marker_names.clear();
   for (const auto& m : markers_.markers()) s.marker_names.push_back(m.fdp + " " + m.prompt);
   for (int c = 0; c < 2; ++c) {
@@ -203,6 +208,14 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             if (!c.on) audio_out_status_.clear();
           },
           [&](const ui::OrbitFace&) {},
+          [&](const ui::RescanDevices&) {
+            {
+              std::lock_guard lock(mutex_);
+              if (scanning_) return;
+              scanning_ = true;
+            }
+            post_job("looking for devices", [this] { scan_devices(); });
+          },
       },
       command);
 }

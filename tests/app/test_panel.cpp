@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 #include "child_process.h"
@@ -121,6 +122,12 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   ASSERT_FALSE(s.is_null());
   EXPECT_EQ(s["frames"], 240);
   EXPECT_TRUE(s["simulated"].get<bool>());
+  // The Devices tab lists what this machine has, the simulated rig included.
+  std::set<std::string> found;
+  for (const json& d : s["found_cameras"]) found.insert(d["spec"].get<std::string>());
+  for (const json& d : s["found_microphones"]) found.insert(d["spec"].get<std::string>());
+  EXPECT_TRUE(found.count("virtual:0") && found.count("virtual:1") && found.count("virtual"))
+      << s["found_cameras"] << s["found_microphones"];
   // Both cameras stream at 60 fps; every marker is placed and tracked.
   ASSERT_EQ(s["cameras"].size(), 2u);
   for (const json& c : s["cameras"]) {

@@ -55,7 +55,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
     ImGui::Separator();
     if (ImGui::BeginTabBar("tabs")) {
       if (ImGui::BeginTabItem("Devices")) {
-        detail::draw_devices(s);
+        detail::draw_devices(s, out);
         ImGui::EndTabItem();
       }
       if (ImGui::BeginTabItem("Recording")) {

@@ -32,7 +32,7 @@ void device_row(const DeviceLine& d, bool camera) {
 
 }  // namespace
 
-void draw_devices(const PanelSnapshot& s) {
+void draw_devices(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   ImGui::Text("Cameras");
   for (const auto& c : s.cameras) device_row(c, true);
   ImGui::Spacing();
@@ -44,6 +44,35 @@ void draw_devices(const PanelSnapshot& s) {
   std::snprintf(label, sizeof label, "%.0f dBFS", s.audio_level_db);
   ImGui::ProgressBar(level, {-1, 0}, label);
   ImGui::Text("audio clock drift %.1f ppm", s.drift_ppm);
+  ImGui::Separator();
+  // What else this machine has: the specs to start speechface with.
+  ImGui::Text("Found on this machine");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(s.scanning_devices);
+  if (ImGui::SmallButton(s.scanning_devices ? "looking..." : "Rescan"))
+    out.push_back(RescanDevices{});
+  ImGui::EndDisabled();
+  const auto in_use = [&](const std::string& spec) {  // "virtual" runs as "virtual:speaker"
+    const auto is = [&](const std::string& id) {
+      return id == spec || id.rfind(spec + ":", 0) == 0;
+    };
+    if (is(s.microphone.id)) return true;
+    for (const auto& c : s.cameras)
+      if (c.id == spec) return true;
+    return false;
+  };
+  for (const auto* list : {&s.found_cameras, &s.found_microphones}) {
+    ImGui::TextDisabled(list == &s.found_cameras ? "cameras (--camera)" : "microphones (--mic)");
+    for (const auto& d : *list) {
+      const bool used = in_use(d.spec);
+      ImGui::TextColored(used ? ImVec4{0.5f, 0.9f, 0.5f, 1} : ImVec4{0.85f, 0.85f, 0.85f, 1},
+                         "%s %s", used ? "*" : " ", d.spec.c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.description.c_str());
+    }
+  }
+  ImGui::TextWrapped(
+      "* in use. Other devices: quit and run speechface panel --camera SPEC --camera SPEC "
+      "--mic SPEC (speechface devices lists them too).");
 }
 
 void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {

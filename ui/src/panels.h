@@ -24,7 +24,7 @@ struct CalibrationForm {
   float square_mm = 25;
 };
 
-void draw_devices(const PanelSnapshot& s);
+void draw_devices(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
                       std::vector<PanelCommand>& out);

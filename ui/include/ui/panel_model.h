@@ -19,6 +19,11 @@ struct DeviceLine {
   uint64_t frames = 0, incomplete = 0, dropped = 0, resent = 0, missing_packets = 0;
 };
 
+struct FoundDeviceLine {
+  std::string spec;  // what --camera / --mic take
+  std::string description;
+};
+
 struct MarkerView {
   float x = 0, y = 0;  // image pixels
   float confidence = 0;
@@ -28,7 +33,7 @@ struct MarkerView {
 struct CameraImage {
   int width = 0, height = 0;
   const uint8_t* rgba = nullptr;  // valid during the frame; nullptr when there is no picture
-  uint64_t version = 0;          // changes when the picture does
+  uint64_t version = 0;           // changes when the picture does
   std::vector<MarkerView> markers;
   std::vector<MarkerView> truth;  // the simulated rig's true marker centres (else empty)
 };
@@ -54,6 +59,8 @@ struct PanelSnapshot {
   DeviceLine microphone;
   double audio_level_db = -120;
   double drift_ppm = 0;
+  std::vector<FoundDeviceLine> found_cameras, found_microphones;  // on this machine
+  bool scanning_devices = false;
   // Cameras and markers
   CameraImage views[2];
   std::vector<std::string> marker_names;  // "8.3 left lip corner"
@@ -149,11 +156,12 @@ struct SetAudioOut {
 struct OrbitFace {
   float yaw, pitch, distance;
 };
+struct RescanDevices {};
 
 using PanelCommand =
     std::variant<PlaceMarker, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral, StartRecording,
                  StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
                  UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
-                 UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace>;
+                 UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace, RescanDevices>;
 
 }  // namespace speechface::ui
