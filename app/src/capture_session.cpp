@@ -359,6 +359,13 @@ std::vector<capture::DeviceCounter> CaptureSession::counters() const {
   return out;
 }
 
+std::string CaptureSession::set_exposure_gain(int camera, const capture::ExposureGain& want) {
+  if (camera < 0 || camera >= static_cast<int>(cameras_.size())) {
+    return "there is no camera " + std::to_string(camera);
+  }
+  return cameras_[static_cast<size_t>(camera)]->set_exposure_gain(want);
+}
+
 SessionStatus CaptureSession::status() const {
   SessionStatus s;
   const int64_t now = capture::monotonic_ns();
@@ -371,6 +378,7 @@ SessionStatus CaptureSession::status() const {
       d.error = camera_state_[c]->error;
     }
     d.camera = cameras_[c]->counters();
+    d.controls = cameras_[c]->exposure_gain();
     d.queue_dropped = camera_state_[c]->queue_dropped;
     {
       std::lock_guard lock(fps_mutex_);

@@ -36,6 +36,7 @@ struct DeviceStatus {
   std::string error;  // why it stopped, if it did
   double fps = 0;     // over the last second
   capture::CameraCounters camera;
+  capture::ExposureGain controls;  // cameras: what is in effect
   capture::MicrophoneCounters microphone;
   uint64_t queue_dropped = 0;  // frames dropped because the sync thread lagged
 };
@@ -66,6 +67,9 @@ class CaptureSession {
   // A slot shaped like the ring's, to read into.
   capture::AvSlot slot_prototype() const { return prototype_; }
   SessionStatus status() const;
+  // Exposure and gain of camera `camera` while it streams (Camera::set_exposure_gain):
+  // "" when done, else why not.
+  std::string set_exposure_gain(int camera, const capture::ExposureGain& want);
   std::vector<capture::CameraDescription> camera_descriptions() const;
   capture::MicrophoneDescription microphone_description() const;
 

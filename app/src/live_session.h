@@ -118,8 +118,9 @@ class LiveSession {
   std::string model_summary_;
   std::deque<double> latencies_;
   std::condition_variable model_ready_;
-  // devices on this machine
+  // devices on this machine, and the operator's last control changes
   FoundDevices found_;
+  std::map<int, std::string> control_messages_;  // camera → why a change was refused
   bool scanning_ = false;
   // playback
   bool audio_out_ = false;

@@ -20,6 +20,8 @@ ui::DeviceLine line_of(const DeviceStatus& d, bool camera) {
     l.dropped = d.queue_dropped + d.camera.underruns;
     l.resent = d.camera.resent_packets;
     l.missing_packets = d.camera.missing_packets;
+    l.exposure_us = d.controls.exposure_us;
+    l.gain_db = d.controls.gain_db;
   } else {
     l.frames = d.microphone.samples;
     l.dropped = d.microphone.xruns;
@@ -34,7 +36,11 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   std::lock_guard lock(mutex_);
   s.simulated = static_cast<bool>(devices_.rig);
   s.cameras.clear();
-  for (const auto& c : st.cameras) s.cameras.push_back(line_of(c, true));
+  for (const auto& c : st.cameras) {
+    s.cameras.push_back(line_of(c, true));
+    const auto m = control_messages_.find(static_cast<int>(s.cameras.size()) - 1);
+    if (m != control_messages_.end()) s.cameras.back().control_message = m->second;
+  }
   s.microphone = line_of(st.microphone, false);
   s.audio_level_db = st.audio_level_db;
   s.drift_ppm = st.audio_drift_ppm;
@@ -208,6 +214,12 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             if (!c.on) audio_out_status_.clear();
           },
           [&](const ui::OrbitFace&) {},
+          [&](const ui::SetExposureGain& c) {
+            const std::string why =
+                capture_->set_exposure_gain(c.camera, {c.exposure_us, c.gain_db});
+            std::lock_guard lock(mutex_);
+            control_messages_[c.camera] = why;
+          },
           [&](const ui::RescanDevices&) {
             {
               std::lock_guard lock(mutex_);

@@ -8,6 +8,7 @@ extern "C" {
 #include <atomic>
 #include <cstring>
 #include <ctime>
+#include <mutex>
 #include <stdexcept>
 
 #include "capture/device_clock.h"
@@ -95,6 +96,7 @@ class AravisCamera : public Camera {
       arv_camera_set_gain(camera_, settings_.gain_db, &error);
       check(error, where + ": gain");
     }
+    read_exposure_gain();
     int x = 0, y = 0, w = 0, h = 0;
     arv_camera_get_region(camera_, &x, &y, &w, &h, &error);
     check(error, where + ": region");
@@ -136,6 +138,47 @@ class AravisCamera : public Camera {
     clock_offset_ns_ = realtime_minus_monotonic_ns();
     arv_camera_start_acquisition(camera_, &error);
     check(error, where + ": cannot start acquisition");
+  }
+
+  std::string set_exposure_gain(const ExposureGain& want) override {
+    std::lock_guard lock(control_mutex_);
+    if (!camera_) return name_ + ": not streaming";
+    const std::string& id = description_.id;
+    GError* error = nullptr;
+    const auto failed = [&](const std::string& what) {
+      std::string m = id + ": " + what + ": " + error->message;
+      g_clear_error(&error);
+      read_exposure_gain();
+      return m;
+    };
+    if (want.exposure_us >= 0) {
+      if (!arv_camera_is_exposure_time_available(camera_, nullptr))
+        return id + ": this camera has no exposure control";
+      arv_camera_set_exposure_time(camera_, want.exposure_us, &error);
+      if (error) return failed("exposure " + std::to_string(want.exposure_us) + " µs");
+    }
+    if (want.gain_db >= 0) {
+      if (!arv_camera_is_gain_available(camera_, nullptr))
+        return id + ": this camera has no gain control";
+      arv_camera_set_gain(camera_, want.gain_db, &error);
+      if (error) return failed("gain " + std::to_string(want.gain_db) + " dB");
+    }
+    read_exposure_gain();  // what the camera took (it rounds to its steps)
+    return "";
+  }
+
+  ExposureGain exposure_gain() const override { return {exposure_us_.load(), gain_db_.load()}; }
+
+  // Reads exposure and gain back from the camera (-1 where it has none).
+  void read_exposure_gain() {
+    GError* error = nullptr;
+    exposure_us_ = arv_camera_is_exposure_time_available(camera_, nullptr)
+                       ? arv_camera_get_exposure_time(camera_, &error)
+                       : -1.0;
+    g_clear_error(&error);
+    gain_db_ = arv_camera_is_gain_available(camera_, nullptr) ? arv_camera_get_gain(camera_, &error)
+                                                              : -1.0;
+    g_clear_error(&error);
   }
 
   GrabStatus grab(Frame& out, int timeout_ms) override {
@@ -201,6 +244,7 @@ class AravisCamera : public Camera {
       g_object_unref(stream_);
       stream_ = nullptr;
     }
+    std::lock_guard lock(control_mutex_);  // the controls may be in use from another thread
     if (camera_) {
       g_object_unref(camera_);
       camera_ = nullptr;
@@ -265,6 +309,8 @@ class AravisCamera : public Camera {
   SwsContext* sws_ = nullptr;
   CameraDescription description_;
   int64_t clock_offset_ns_ = 0;
+  std::mutex control_mutex_;  // camera_ for set_exposure_gain() against stop()
+  std::atomic<double> exposure_us_{-1.0}, gain_db_{-1.0};
   DeviceClock device_clock_;
   bool have_id_ = false;
   uint64_t last_seq_ = 0;

@@ -1,4 +1,5 @@
-// Calibration in the live session, as the panel's Calibration tab drives it:
+// Calibration and camera controls in the live session, as the panel drives them.
+// Calibration, as the Calibration tab drives it:
 // the simulated operator holds up the board, pairs are captured from the live
 // cameras (kept only when both see the whole board), and the calibration made
 // from them recovers the virtual rig's own cameras.
@@ -10,6 +11,7 @@
 #include "live_session.h"
 #include "test_paths.h"
 #include "vision/stereo_calibration.h"
+#include "vision/virtual_camera.h"
 #include "vision/virtual_rig.h"
 
 namespace speechface {
@@ -84,6 +86,30 @@ TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
       << "the baseline, mm";
   RecordProperty("rms_px", std::to_string(got.rms_px));
   RecordProperty("epipolar_px", std::to_string(got.epipolar_px));
+}
+
+// The Devices tab's exposure and gain, through the session to the virtual
+// cameras: what the camera took shows in the snapshot, and a value it refuses
+// shows why, for that camera only.
+TEST(LiveDevices, ExposureAndGainReachTheCameras) {
+  app::LiveOptions o;
+  o.session_dir = test::fresh_temp_dir("live-devices");
+  o.place_markers_from_simulation = false;
+  o.live_on_start = false;
+  app::LiveSession session(o);
+  ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.cameras.size() == 2; }, 30s);
+  ASSERT_EQ(snap.cameras.size(), 2u);
+  EXPECT_EQ(snap.cameras[1].exposure_us, vision::VirtualCamera::kNominalExposureUs);
+  session.handle(ui::SetExposureGain{1, 4000, 6});
+  session.handle(ui::SetExposureGain{0, 25000, -1});
+  session.snapshot(snap);
+  EXPECT_EQ(snap.cameras[1].exposure_us, 4000);
+  EXPECT_EQ(snap.cameras[1].gain_db, 6);
+  EXPECT_EQ(snap.cameras[1].control_message, "");
+  EXPECT_NE(snap.cameras[0].control_message.find("one frame period"), std::string::npos)
+      << snap.cameras[0].control_message;
+  EXPECT_EQ(snap.cameras[0].exposure_us, vision::VirtualCamera::kNominalExposureUs);
 }
 
 }  // namespace

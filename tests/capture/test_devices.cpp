@@ -5,11 +5,13 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <thread>
 
+#include "capture/aravis_camera.h"
 #include "capture/take.h"
 #include "capture_session.h"
 #include "child_process.h"
@@ -247,6 +249,47 @@ TEST(GigE, LostPacketsNeverGiveACorruptFrameAndEveryMissingOneIsListed) {
     ++decoded;
   }
   EXPECT_EQ(decoded, ok);
+}
+
+// The operator's exposure and gain reach a streaming GigE camera: the fake
+// camera scales its pattern by 1 + gain + log10(exposure / 10 ms), so frames
+// after the change carry exactly that scale.
+TEST(GigE, ExposureAndGainChangeWhileStreaming) {
+  auto cam = test::start_fake_gige_camera(15);
+  if (!cam) GTEST_SKIP() << "arv-fake-gv-camera-0.8 or loopback aliases (root) unavailable";
+  auto camera = capture::make_aravis_camera("127.0.0.15", gige_settings(160, 120));
+  camera->start();
+  capture::Frame f;
+  const auto next_frame = [&] {
+    for (int tries = 0; tries < 100; ++tries) {
+      if (camera->grab(f, 200) == capture::GrabStatus::kFrame &&
+          f.info.status == capture::FrameStatus::kOk)
+        return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(next_frame());
+  EXPECT_TRUE(is_fake_pattern(f.image));  // scale 1 at the camera's defaults
+  EXPECT_EQ(camera->set_exposure_gain({20000, 1.0}), "");
+  EXPECT_NEAR(camera->exposure_gain().exposure_us, 20000, 1);
+  EXPECT_NEAR(camera->exposure_gain().gain_db, 1.0, 0.01);
+  const double scale = 1 + 1.0 + std::log10(2.0);
+  const auto scaled = [&](const capture::Image& img, uint64_t frame_id) {
+    for (int y = 0; y < img.height; ++y) {
+      for (int x = 0; x < img.width; ++x) {
+        const double v = static_cast<double>((x + frame_id + y) % 255) * scale;
+        if (std::abs(img.row(y)[x] - std::min(255.0, std::floor(v))) > 1) return false;
+      }
+    }
+    return true;
+  };
+  bool seen = false;
+  for (int i = 0; i < 30 && !seen; ++i) {  // frames already queued keep the old scale
+    ASSERT_TRUE(next_frame());
+    seen = scaled(f.image, f.info.sequence);
+  }
+  EXPECT_TRUE(seen) << "no frame with the new exposure and gain";
+  camera->stop();
 }
 
 TEST(GigE, PacketLossIsCountedWithResendOn) {

@@ -10,6 +10,34 @@
 namespace speechface::ui::detail {
 namespace {
 
+// Exposure and gain of camera `camera`, sent when the operator lets go of a slider.
+void camera_controls(const DeviceLine& d, int camera, std::vector<PanelCommand>& out) {
+  if (camera < 0 || camera > 1 || (d.exposure_us < 0 && d.gain_db < 0)) return;
+  static float exposure[2], gain[2];
+  static bool held[2][2];  // a slider in the operator's hand keeps its own value
+  ImGui::PushID(camera);
+  if (d.exposure_us >= 0) {
+    if (!held[camera][0]) exposure[camera] = static_cast<float>(d.exposure_us);
+    ImGui::SetNextItemWidth(220);
+    ImGui::SliderFloat("exposure us", &exposure[camera], 10.0f, 16600.0f, "%.0f",
+                       ImGuiSliderFlags_Logarithmic);
+    held[camera][0] = ImGui::IsItemActive();
+    if (ImGui::IsItemDeactivatedAfterEdit())
+      out.push_back(SetExposureGain{camera, exposure[camera], -1});
+  }
+  if (d.gain_db >= 0) {
+    if (!held[camera][1]) gain[camera] = static_cast<float>(d.gain_db);
+    ImGui::SetNextItemWidth(220);
+    ImGui::SliderFloat("gain dB", &gain[camera], 0.0f, 24.0f, "%.1f");
+    held[camera][1] = ImGui::IsItemActive();
+    if (ImGui::IsItemDeactivatedAfterEdit())
+      out.push_back(SetExposureGain{camera, -1, gain[camera]});
+  }
+  if (!d.control_message.empty())
+    ImGui::TextColored({1.0f, 0.4f, 0.3f, 1}, "   %s", d.control_message.c_str());
+  ImGui::PopID();
+}
+
 void device_row(const DeviceLine& d, bool camera) {
   const ImVec4 ok{0.4f, 0.9f, 0.4f, 1}, bad{1.0f, 0.4f, 0.3f, 1};
   ImGui::TextColored(d.running ? ok : bad, "%s %s", d.running ? "[on] " : "[off]", d.id.c_str());
@@ -34,7 +62,10 @@ void device_row(const DeviceLine& d, bool camera) {
 
 void draw_devices(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   ImGui::Text("Cameras");
-  for (const auto& c : s.cameras) device_row(c, true);
+  for (size_t i = 0; i < s.cameras.size(); ++i) {
+    device_row(s.cameras[i], true);
+    camera_controls(s.cameras[i], static_cast<int>(i), out);
+  }
   ImGui::Spacing();
   ImGui::Text("Microphone");
   device_row(s.microphone, false);

@@ -1,5 +1,6 @@
 #include "vision/virtual_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -19,6 +20,22 @@ VirtualCamera::VirtualCamera(std::shared_ptr<const VirtualRig> rig, int camera, 
   if (!(settings_.fps > 0 && settings_.fps <= 240)) {
     throw std::invalid_argument("virtual camera: fps must be in (0, 240]");
   }
+  const std::string e = set_exposure_gain({settings_.exposure_us, settings_.gain_db});
+  if (!e.empty()) throw std::invalid_argument(e);
+}
+
+std::string VirtualCamera::set_exposure_gain(const capture::ExposureGain& want) {
+  const double period_us = 1e6 / settings_.fps;
+  const std::string id = "virtual:" + std::to_string(camera_);
+  if (want.exposure_us >= 0 && !(want.exposure_us >= 10 && want.exposure_us <= period_us)) {
+    return id + ": exposure must be 10 µs to one frame period (" +
+           std::to_string(static_cast<int>(period_us)) + " µs at " +
+           std::to_string(static_cast<int>(settings_.fps)) + " fps)";
+  }
+  if (want.gain_db >= 0 && want.gain_db > 24) return id + ": gain must be 0 to 24 dB";
+  if (want.exposure_us >= 0) exposure_us_ = want.exposure_us;
+  if (want.gain_db >= 0) gain_db_ = want.gain_db;
+  return "";
 }
 
 capture::CameraDescription VirtualCamera::description() const {
@@ -62,6 +79,11 @@ capture::GrabStatus VirtualCamera::grab(capture::Frame& out, int timeout_ms) {
   }
   const double t_s = static_cast<double>(next_) / settings_.fps;
   out.image = rig_->render(camera_, state_at_(t_s), next_);
+  const double scale = exposure_us_ / kNominalExposureUs * std::pow(10.0, gain_db_ / 20.0);
+  if (std::abs(scale - 1.0) > 1e-6) {
+    for (uint8_t& p : out.image.pixels)
+      p = static_cast<uint8_t>(std::min(255.0, std::round(p * scale)));
+  }
   out.info.camera = camera_;
   out.info.sequence = next_;
   // Stamped with its exposure time, as a triggered camera's timestamp would be.

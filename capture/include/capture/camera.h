@@ -41,6 +41,12 @@ struct CameraCounters {
 
 enum class GrabStatus : int { kInvalid = 0, kFrame = 1, kTimeout = 2, kEnded = 3, kError = 4 };
 
+// Exposure and gain of a streaming camera: the operator's controls.
+struct ExposureGain {
+  double exposure_us = -1.0;  // < 0: unknown, or (when setting) leave it
+  double gain_db = -1.0;
+};
+
 class Camera {
  public:
   virtual ~Camera() = default;
@@ -55,6 +61,13 @@ class Camera {
   virtual void stop() = 0;
   virtual CameraCounters counters() const = 0;
   virtual std::string last_error() const = 0;
+  // Sets exposure and/or gain while streaming, from any thread. Returns "" when
+  // done, else why not (for the operator); cameras without the controls say so.
+  virtual std::string set_exposure_gain(const ExposureGain&) {
+    return description().id + ": exposure and gain cannot be changed on this camera";
+  }
+  // What is in effect, as the camera reported it after start() or the last set.
+  virtual ExposureGain exposure_gain() const { return {}; }
 };
 
 }  // namespace speechface::capture

@@ -17,6 +17,8 @@ struct DeviceLine {
   std::string error;
   double fps = 0;
   uint64_t frames = 0, incomplete = 0, dropped = 0, resent = 0, missing_packets = 0;
+  double exposure_us = -1, gain_db = -1;  // cameras; < 0: no such control
+  std::string control_message;            // why the last change was refused
 };
 
 struct FoundDeviceLine {
@@ -157,11 +159,16 @@ struct OrbitFace {
   float yaw, pitch, distance;
 };
 struct RescanDevices {};
+struct SetExposureGain {
+  int camera;
+  double exposure_us, gain_db;  // < 0: leave it
+};
 
 using PanelCommand =
     std::variant<PlaceMarker, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral, StartRecording,
                  StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
                  UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
-                 UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace, RescanDevices>;
+                 UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace, RescanDevices,
+                 SetExposureGain>;
 
 }  // namespace speechface::ui

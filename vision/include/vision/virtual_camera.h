@@ -5,8 +5,10 @@
 // a real camera: grab() sleeps until the next frame's time, and frames that
 // were due while nobody grabbed (more than 3 periods late) are gone, as
 // sequence gaps; otherwise frames come as fast as they render. Each frame is
-// stamped with its exposure time. Thread safety: grab() from one capture
-// thread; counters() anywhere.
+// stamped with its exposure time. Exposure and gain act as on a sensor: the
+// rig renders as exposed for kNominalExposureUs at 0 dB, and the picture is
+// scaled by exposure / nominal · 10^(gain/20), saturating. Thread safety:
+// grab() from one capture thread; counters() and the controls anywhere.
 #pragma once
 
 #include <atomic>
@@ -32,6 +34,10 @@ class VirtualCamera : public capture::Camera {
   void stop() override;
   capture::CameraCounters counters() const override;
   std::string last_error() const override { return {}; }
+  std::string set_exposure_gain(const capture::ExposureGain& want) override;
+  capture::ExposureGain exposure_gain() const override { return {exposure_us_, gain_db_}; }
+
+  static constexpr double kNominalExposureUs = 8000;
 
  private:
   std::shared_ptr<const VirtualRig> rig_;
@@ -43,6 +49,7 @@ class VirtualCamera : public capture::Camera {
   std::atomic<uint64_t> completed_{0};
   std::atomic<uint64_t> skipped_{0};
   bool running_ = false;
+  std::atomic<double> exposure_us_{kNominalExposureUs}, gain_db_{0.0};
 };
 
 }  // namespace speechface::vision
