@@ -178,8 +178,8 @@ void CaptureSession::sync_loop() {
     const int64_t slot_index = assembler.slots_made();  // the slot being filled
     bool consumed[2] = {false, false};
     const auto step = assembler.step(front, consumed, *open, gaps, capture::monotonic_ns());
-    // A frame dropped as late is accounted for by that gap alone.
-    const bool late = !gaps.empty() && gaps.back().kind == capture::GapKind::kLateFrame;
+    // A frame dropped as late is accounted for by its kLateFrame gap alone.
+    const bool late = step == capture::SlotAssembler::Step::kDroppedLate;
     for (size_t c = 0; c < cameras_.size(); ++c) {
       if (!consumed[c]) continue;
       const capture::Frame& f = *front[c];

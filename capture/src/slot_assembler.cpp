@@ -100,7 +100,7 @@ SlotAssembler::Step SlotAssembler::step(const Frame* const front[2], bool consum
       gaps.push_back({GapKind::kLateFrame, c, f[c]->info.t_ns, f[c]->info.t_ns, 1,
                       "frame " + std::to_string(f[c]->info.sequence) + " of camera " +
                           std::to_string(c) + " came after its slot had gone out; not kept"});
-      return Step::kConsumedFrames;
+      return Step::kDroppedLate;
     }
   }
   bool use[2] = {false, false};

@@ -251,7 +251,7 @@ TEST(SlotAssembler, AFrameLaterThanItsSlotGetsNoSecondSlotAndIsLogged) {
   f1.info = {1, 1, p, -1, FrameStatus::kOk};
   const Frame* both[2] = {&f0, &f1};
   const int64_t now = x.o.unpaired_after_ns + 2;
-  ASSERT_EQ(a.step(both, consumed, x.slot, x.gaps, now), SlotAssembler::Step::kConsumedFrames);
+  ASSERT_EQ(a.step(both, consumed, x.slot, x.gaps, now), SlotAssembler::Step::kDroppedLate);
   EXPECT_TRUE(consumed[0]);
   EXPECT_FALSE(consumed[1]);
   ASSERT_EQ(x.gaps.size(), 2u);  // the unpaired slot, then the late frame

@@ -46,11 +46,14 @@ class SlotAssembler {
   void camera_ended(int camera);
   void microphone_ended();
 
-  enum class Step { kNothing, kConsumedFrames, kSlot };
+  enum class Step { kNothing, kConsumedFrames, kSlot, kDroppedLate };
   // Looks at the queue fronts `front[c]` (nullptr when empty). When frames go
   // into `slot`, `consumed[c]` says which fronts to pop; the slot is complete
   // (kSlot) once its audio is there, else kConsumedFrames and the caller passes
-  // the same slot again. Gaps found (unpaired frames, lost audio) go to `gaps`.
+  // the same slot again. kDroppedLate: a front frame came after its slot had
+  // gone out without it; `consumed` says which to pop, and its kLateFrame gap
+  // is the only account of it. Gaps found (unpaired frames, lost audio, late
+  // frames) go to `gaps`.
   Step step(const Frame* const front[2], bool consumed[2], AvSlot& slot, std::vector<Gap>& gaps,
             int64_t now_ns);
   double drift_ppm() const { return clock_.drift_ppm(); }
