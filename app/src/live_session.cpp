@@ -86,8 +86,8 @@ LiveSession::LiveSession(const LiveOptions& options)
   job_thread_ = std::thread([this] { job_loop(); });
   playback_thread_ = std::thread([this] { playback_loop(); });
   if (devices_.rig && options_.place_markers_from_simulation) handle(ui::PlaceAllFromSimulation{});
+  handle(ui::RescanDevices{});  // first: a second or two, where the demo model takes longer
   if (devices_.rig) post_job("building the demo model", [this] { make_demo_model(); });
-  handle(ui::RescanDevices{});
 }
 
 LiveSession::~LiveSession() {

@@ -6,6 +6,7 @@ extern "C" {
 }
 
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <ctime>
 #include <mutex>
@@ -155,13 +156,13 @@ class AravisCamera : public Camera {
       if (!arv_camera_is_exposure_time_available(camera_, nullptr))
         return id + ": this camera has no exposure control";
       arv_camera_set_exposure_time(camera_, want.exposure_us, &error);
-      if (error) return failed("exposure " + std::to_string(want.exposure_us) + " µs");
+      if (error) return failed("exposure " + std::to_string(std::lround(want.exposure_us)) + " us");
     }
     if (want.gain_db >= 0) {
       if (!arv_camera_is_gain_available(camera_, nullptr))
         return id + ": this camera has no gain control";
       arv_camera_set_gain(camera_, want.gain_db, &error);
-      if (error) return failed("gain " + std::to_string(want.gain_db) + " dB");
+      if (error) return failed("gain " + std::to_string(std::lround(want.gain_db)) + " dB");
     }
     read_exposure_gain();  // what the camera took (it rounds to its steps)
     return "";

@@ -32,11 +32,17 @@ ui::PanelSnapshot wait_for(app::LiveSession& s, F done, std::chrono::seconds tim
   return snap;
 }
 
-TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
+// A live session on the simulated rig, markers unplaced and lip-sync off.
+app::LiveOptions quiet_simulated_rig(const std::string& name) {
   app::LiveOptions o;
-  o.session_dir = test::fresh_temp_dir("live-calibration");
+  o.session_dir = test::fresh_temp_dir(name);
   o.place_markers_from_simulation = false;
   o.live_on_start = false;
+  return o;
+}
+
+TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
+  const app::LiveOptions o = quiet_simulated_rig("live-calibration");
   app::LiveSession session(o);
   ui::PanelSnapshot snap = wait_for(
       session, [](const ui::PanelSnapshot& s) { return s.views[0].rgba && s.views[1].rgba; }, 30s);
@@ -92,11 +98,7 @@ TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
 // cameras: what the camera took shows in the snapshot, and a value it refuses
 // shows why, for that camera only.
 TEST(LiveDevices, ExposureAndGainReachTheCameras) {
-  app::LiveOptions o;
-  o.session_dir = test::fresh_temp_dir("live-devices");
-  o.place_markers_from_simulation = false;
-  o.live_on_start = false;
-  app::LiveSession session(o);
+  app::LiveSession session(quiet_simulated_rig("live-devices"));
   ui::PanelSnapshot snap = wait_for(
       session, [](const ui::PanelSnapshot& s) { return s.cameras.size() == 2; }, 30s);
   ASSERT_EQ(snap.cameras.size(), 2u);
