@@ -1,9 +1,10 @@
 // Render target (issue 5): frame time of the face offscreen at 1280×720
 // (target: 60 fps even on Mesa's software renderer), as the live face renders
 // on software GL (no antialiasing) and as offline rendering does (4×
-// multisampling; antialiasing.h). Run under a display (./run.sh bench uses Xvfb when there is
-// none). Baseline in the same process: clearing and reading back an empty
-// 1280×720 frame, the fixed cost of any offscreen frame.
+// multisampling; antialiasing.h). Run under a display (./run.sh bench uses Xvfb
+// when there is none). Baseline in the same process: finishing and reading back
+// a 1280×720 frame with nothing drawn (one sample per pixel), the fixed cost of
+// any offscreen frame.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
