@@ -8,9 +8,10 @@
 // power spectrum → Bark filterbank (bark_filterbank.h), or autocorrelation →
 // Levinson–Durbin (lpc.h). F0 comes from the 50 ms narrow-band window centred
 // on the block (pitch.h), or for a causal model the 50 ms that end with the
-// block, so that a block's features need nothing after it. Energy is 10·log10 of the mean square of
-// the raw block, in dBFS. A block is a function of the signal alone (samples outside the signal
-// count as zero), so streaming and whole-file analysis agree exactly. One extractor per thread.
+// block, so that a block's features need nothing after it. Energy is 10·log10
+// of the mean square of the raw block, in dBFS. A block is a function of the
+// signal alone (samples outside the signal count as zero), so streaming and
+// whole-file analysis agree exactly. One extractor per thread.
 #pragma once
 
 #include <cstdint>
@@ -28,12 +29,13 @@
 namespace speechface::audio {
 
 enum class FeatureKind : int { kInvalid = 0, kPcbf = 1, kLpc = 2 };
-// Where the F0 window sits: centred on the block (the paper's analysis; 17 ms
-// of look-ahead at 60 blocks/s), or ending with it (no look-ahead).
-enum class PitchWindow : int { kCentred = 0, kTrailing = 1 };
 std::string_view to_string(FeatureKind kind);
 // "pcbf" or "lpc"; throws naming the accepted values otherwise.
 FeatureKind parse_feature_kind(std::string_view text);
+
+// Where the F0 window sits: centred on the block (the paper's analysis; 17 ms
+// of look-ahead at 60 blocks/s), or ending with it (no look-ahead).
+enum class PitchWindow : int { kCentred = 0, kTrailing = 1 };
 
 struct FeatureOptions {
   FeatureKind kind = FeatureKind::kPcbf;

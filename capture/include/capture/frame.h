@@ -41,8 +41,8 @@ struct Image {
 };
 
 struct FrameInfo {
-  int camera = -1;           // index in the rig: 0 left, 1 right
-  uint64_t sequence = 0;     // the device's frame counter (gaps mean drops)
+  int camera = -1;        // index in the rig: 0 left, 1 right
+  uint64_t sequence = 0;  // the device's frame counter (gaps mean drops)
   // CLOCK_MONOTONIC at capture: the device's timestamp on that clock where it
   // has one (DeviceClock), else stamped on arrival by our capture thread.
   int64_t t_ns = 0;
