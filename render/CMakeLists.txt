@@ -7,6 +7,7 @@ find_package(glm REQUIRED)
 # render knows nothing of the other modules: it takes FAPs.
 add_module(render
   SOURCES
+    src/antialiasing.cpp
     src/default_face.cpp
     src/face_mesh.cpp
     src/face_renderer.cpp

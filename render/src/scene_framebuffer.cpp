@@ -2,18 +2,10 @@
 
 #include <epoxy/gl.h>
 
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace speechface::render {
-
-bool software_renderer() {
-  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  if (!r) return false;
-  return std::strstr(r, "llvmpipe") || std::strstr(r, "softpipe") || std::strstr(r, "swrast") ||
-         std::strstr(r, "Software Rasterizer");
-}
 
 SceneFramebuffer::SceneFramebuffer(int width, int height, Antialiasing antialiasing)
     : width_(width), height_(height) {
