@@ -14,12 +14,13 @@ namespace {
 void run_devices(bool json) {
   const FoundDevices found = discover_devices();
   if (json) {
-    nlohmann::json j;
-    for (const auto* list : {&found.cameras, &found.microphones}) {
-      nlohmann::json& out = j[list == &found.cameras ? "cameras" : "microphones"];
-      out = nlohmann::json::array();
-      for (const auto& d : *list) out.push_back({{"spec", d.spec}, {"id", d.description}});
-    }
+    const auto as_json = [](const std::vector<FoundDevice>& devices) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& d : devices) a.push_back({{"spec", d.spec}, {"id", d.description}});
+      return a;
+    };
+    const nlohmann::json j = {{"cameras", as_json(found.cameras)},
+                              {"microphones", as_json(found.microphones)}};
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }

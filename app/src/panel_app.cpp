@@ -30,11 +30,13 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["frame_ms"] = {
       {"poll", cost.poll_ms}, {"face", cost.face_ms}, {"ui", cost.ui_ms}, {"swap", cost.swap_ms}};
   j["simulated"] = s.simulated;
-  for (const auto* list : {&s.found_cameras, &s.found_microphones}) {
-    nlohmann::json& out = j[list == &s.found_cameras ? "found_cameras" : "found_microphones"];
-    out = nlohmann::json::array();
-    for (const auto& d : *list) out.push_back({{"spec", d.spec}, {"description", d.description}});
-  }
+  const auto found = [](const std::vector<ui::FoundDeviceLine>& devices) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& d : devices) a.push_back({{"spec", d.spec}, {"description", d.description}});
+    return a;
+  };
+  j["found_cameras"] = found(s.found_cameras);
+  j["found_microphones"] = found(s.found_microphones);
   j["views"] = nlohmann::json::array();
   j["markers"] = nlohmann::json::array();
   j["truth"] = nlohmann::json::array();

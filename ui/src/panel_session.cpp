@@ -92,15 +92,17 @@ void draw_devices(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
       if (c.id == spec) return true;
     return false;
   };
-  for (const auto* list : {&s.found_cameras, &s.found_microphones}) {
-    ImGui::TextDisabled(list == &s.found_cameras ? "cameras (--camera)" : "microphones (--mic)");
-    for (const auto& d : *list) {
+  const auto found = [&](const char* title, const std::vector<FoundDeviceLine>& devices) {
+    ImGui::TextDisabled("%s", title);
+    for (const auto& d : devices) {
       const bool used = in_use(d.spec);
       ImGui::TextColored(used ? ImVec4{0.5f, 0.9f, 0.5f, 1} : ImVec4{0.85f, 0.85f, 0.85f, 1},
                          "%s %s", used ? "*" : " ", d.spec.c_str());
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.description.c_str());
     }
-  }
+  };
+  found("cameras (--camera)", s.found_cameras);
+  found("microphones (--mic)", s.found_microphones);
   ImGui::TextWrapped(
       "* in use. Other devices: quit and run speechface panel --camera SPEC --camera SPEC "
       "--mic SPEC (speechface devices lists them too).");
