@@ -32,7 +32,9 @@ add_library(speechface_app STATIC
   src/cmd_predict.cpp
   src/cmd_render.cpp
   src/face_setup.cpp
+  src/job_queue.cpp
   src/live_session.cpp
+  src/live_session_devices.cpp
   src/live_session_jobs.cpp
   src/live_session_panel.cpp
   src/model_building.cpp

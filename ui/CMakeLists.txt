@@ -6,6 +6,7 @@ add_module(ui
   SOURCES
     src/operator_panel.cpp
     src/panel_cameras.cpp
+    src/panel_devices.cpp
     src/panel_session.cpp
   PRIVATE
     PkgConfig::IMGUI PkgConfig::EPOXY)

@@ -20,6 +20,9 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_flag("--sim", o.simulated_rig, "The simulated rig, whatever --camera and --mic say");
   c->add_option("--mic", o.live.microphone, "Microphone: virtual, alsa:<pcm> or none")
       ->capture_default_str();
+  c->add_option("--fps", o.live.frame_rate, "Cameras' frame rate (§3: 60)")
+      ->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
   c->add_option("--session", o.live.session_dir,
                 "Where takes, corpus and models go (default ~/speechface-session)");
   c->add_option("--speaker", o.live.speaker, "Speaker's name")->capture_default_str();

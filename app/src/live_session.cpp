@@ -39,7 +39,15 @@ void to_rgba(const capture::Image& img, std::vector<uint8_t>& rgba) {
 }  // namespace
 
 LiveSession::LiveSession(const LiveOptions& options)
-    : options_(options), markers_(vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv"))) {
+    : options_(options),
+      markers_(vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv"))),
+      jobs_(
+          [this](const std::string& job, const std::string& why) { log(job + " failed: " + why); }),
+      device_jobs_([this](const std::string& job, const std::string& why) {
+        std::lock_guard lock(mutex_);
+        message_ = job + " failed: " + why;
+        devices_changing_ = false;
+      }) {
   std::filesystem::create_directories(options_.session_dir);
   causal_ = options_.causal;
   // Chessboard pairs captured in an earlier run of this session count.
@@ -57,50 +65,21 @@ LiveSession::LiveSession(const LiveOptions& options)
     for (int i : order) schedule_.emplace_back(i, r);
   }
   speaker_ = options_.speaker;
-  SimulationOptions sim;
-  sim.sentences = script_;
-  sim.cycles = 5;  // each repetition of a sentence said differently, as a person would
-  sim.pace_microphone = options_.pace_microphone;
-  capture::CameraSettings settings;
-  devices_ = open_devices(options_.cameras, options_.microphone, settings, sim);
-  const auto shared_devices = devices_.rig;  // keep the rig and speaker alive with us
-  capture_ =
-      std::make_unique<CaptureSession>(std::move(devices_.cameras), std::move(devices_.microphone));
-  capture_->start();
-  if (devices_.rig) {
-    calibration_ = devices_.rig->calibration();
-    calibration_summary_ = "the simulated rig's own cameras (exact)";
-  } else if (std::filesystem::exists(options_.session_dir / "calibration.yml")) {
-    calibration_ = vision::StereoCalibration::load(options_.session_dir / "calibration.yml");
-    calibration_summary_ = "loaded " + (options_.session_dir / "calibration.yml").string();
-  } else {
-    calibration_ = vision::VirtualRig(markers_).calibration();
-    calibration_summary_ = "not calibrated: 3D and v1..v4 are only indicative until you calibrate";
-  }
-  tracker_ = std::make_unique<vision::LiveFaceTracker>(markers_, calibration_);
+  open_capture({options_.cameras, options_.microphone, options_.frame_rate});
   message_ = devices_.rig ? "The simulated rig: two virtual cameras and the simulated speaker."
                           : "Devices started.";
   refresh_takes();
-  vision_thread_ = std::thread([this] { vision_loop(); });
-  audio_thread_ = std::thread([this] { audio_loop(); });
-  job_thread_ = std::thread([this] { job_loop(); });
   playback_thread_ = std::thread([this] { playback_loop(); });
-  if (devices_.rig && options_.place_markers_from_simulation) handle(ui::PlaceAllFromSimulation{});
   handle(ui::RescanDevices{});  // first: a second or two, where the demo model takes longer
   if (devices_.rig) post_job("building the demo model", [this] { make_demo_model(); });
 }
 
 LiveSession::~LiveSession() {
   running_ = false;
-  jobs_cv_.notify_all();
-  for (auto* t : {&vision_thread_, &audio_thread_, &job_thread_, &playback_thread_}) {
-    if (t->joinable()) t->join();
-  }
-  try {
-    if (capture_->status().recording) capture_->stop_recording();
-  } catch (...) {
-  }
-  capture_->stop();
+  jobs_.stop();
+  device_jobs_.stop();
+  if (playback_thread_.joinable()) playback_thread_.join();
+  close_capture();
 }
 
 void LiveSession::log(const std::string& line) {
@@ -109,39 +88,14 @@ void LiveSession::log(const std::string& line) {
 }
 
 void LiveSession::post_job(const std::string& name, std::function<void()> job) {
-  {
-    std::lock_guard lock(mutex_);
-    jobs_.emplace_back(name, std::move(job));
-  }
-  jobs_cv_.notify_one();
+  jobs_.post(name, std::move(job));
 }
 
-void LiveSession::job_loop() {
-  while (running_) {
-    std::pair<std::string, std::function<void()>> job;
-    {
-      std::unique_lock lock(mutex_);
-      jobs_cv_.wait_for(lock, 100ms, [&] { return !jobs_.empty() || !running_; });
-      if (jobs_.empty()) continue;
-      job = std::move(jobs_.front());
-      jobs_.pop_front();
-      job_ = job.first;
-    }
-    try {
-      job.second();
-    } catch (const std::exception& e) {
-      log(job.first + " failed: " + e.what());
-    }
-    std::lock_guard lock(mutex_);
-    job_.clear();
-  }
-}
-
-void LiveSession::vision_loop() {
-  capture::AvSlot slot = capture_->slot_prototype();
+void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
+  capture::AvSlot slot = capture->slot_prototype();
   int64_t last = -1;
-  while (running_) {
-    if (!capture_->ring().read_latest(slot) || slot.index == last) {
+  while (workers_running_) {
+    if (!capture->ring().read_latest(slot) || slot.index == last) {
       std::this_thread::sleep_for(2ms);
       continue;
     }
@@ -214,20 +168,22 @@ void LiveSession::vision_loop() {
       observations_[c] = tracker_->observations(c);
     }
     measured_ = tracker_->lips();
+    markers_ready_ = !tracker_->next_to_place(next_marker_, next_camera_);
+    neutral_captured_ = tracker_->neutral_captured();
   }
 }
 
-void LiveSession::audio_loop() {
-  capture::AvRing::Reader reader{capture_->ring().written(), 0};
-  capture::AvSlot slot = capture_->slot_prototype();
+void LiveSession::audio_loop(std::shared_ptr<CaptureSession> capture) {
+  capture::AvRing::Reader reader{capture->ring().written(), 0};
+  capture::AvSlot slot = capture->slot_prototype();
   std::unique_ptr<audio::StreamingLipSync> stream;
   const audio::Predictor* in_use = nullptr;
   int64_t stream_first = -1;
   std::vector<audio::LivePrediction> preds;
-  const int rate = capture_->microphone_description().sample_rate_hz;
+  const int rate = capture->microphone_description().sample_rate_hz;
   int param_col[4] = {-1, -1, -1, -1};
-  while (running_) {
-    if (!capture_->ring().read(reader, slot)) {
+  while (workers_running_) {
+    if (!capture->ring().read(reader, slot)) {
       std::this_thread::sleep_for(1ms);
       continue;
     }
@@ -325,6 +281,11 @@ void LiveSession::playback_loop() {
       audio_out_ = false;
     }
   }
+}
+
+bool LiveSession::simulated() const {
+  std::lock_guard lock(mutex_);
+  return static_cast<bool>(devices_.rig);
 }
 
 bool LiveSession::wait_for_model(double timeout_s) {

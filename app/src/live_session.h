@@ -1,9 +1,12 @@
 // The live application: devices and capture (CaptureSession), a vision worker
 // (tracks the newest frame pair), an audio worker (streaming lip-sync on every
 // slot's audio), a job thread for long work (tracking takes, training,
-// evaluating, calibrating, scripted takes on the simulated rig) and optional
-// delayed audio playback. Owns and joins every thread. The panel thread calls
-// snapshot() each frame and handle() for each command; both are thread-safe.
+// evaluating, calibrating, scripted takes on the simulated rig, switching
+// devices) and optional delayed audio playback. Owns and joins every thread.
+// The panel thread calls snapshot() each frame and handle() for each command;
+// both are thread-safe. The devices can be switched, stopped and started while
+// it runs: the job thread stops the two workers, replaces the capture session
+// and starts them again on it.
 #pragma once
 
 #include <atomic>
@@ -24,6 +27,7 @@
 #include "capture_session.h"
 #include "device_discovery.h"
 #include "devices.h"
+#include "job_queue.h"
 #include "ui/panel_model.h"
 #include "vision/live_face_tracker.h"
 
@@ -32,6 +36,7 @@ namespace speechface::app {
 struct LiveOptions {
   std::vector<std::string> cameras{"virtual:0", "virtual:1"};
   std::string microphone = "virtual";
+  double frame_rate = 60;             // §3: 60 frames per second
   std::filesystem::path session_dir;  // where takes, the corpus and models go
   std::string speaker = "speaker";
   bool place_markers_from_simulation = true;  // on the simulated rig, at start
@@ -57,12 +62,11 @@ class LiveSession {
   // Waits until a lip-sync model is loaded (the demo model is built at start on
   // the simulated rig); false on timeout.
   bool wait_for_model(double timeout_s);
-  bool simulated() const { return static_cast<bool>(devices_.rig); }
+  bool simulated() const;
 
  private:
-  void vision_loop();
-  void audio_loop();
-  void job_loop();
+  void vision_loop(std::shared_ptr<CaptureSession> capture);
+  void audio_loop(std::shared_ptr<CaptureSession> capture);
   void playback_loop();
   void post_job(const std::string& name, std::function<void()> job);
   void log(const std::string& line);
@@ -79,19 +83,37 @@ class LiveSession {
   void calibrate(const ui::RunCalibration& board);
   void refresh_takes();
   void scan_devices();
+  // Devices (live_session_devices.cpp).
+  // Opens and starts these devices with the vision and audio workers on them;
+  // throws, leaving everything as it was, when a device cannot be opened.
+  void open_capture(const ui::UseDevices& want);
+  void close_capture();  // stops the workers and the devices
+  void use_devices(const ui::UseDevices& want);
+  void set_devices_running(bool on);
+  // Whether a device change may start now (else the message says why); marks it started.
+  bool may_change_devices(const std::string& why_not);
+  std::shared_ptr<CaptureSession> capture() const;
+  ui::UseDevices chosen_devices() const;  // the ones running, or to start again
+  // The calibration for the devices now open: the rig's own, the session's
+  // calibration.yml, or an uncalibrated placeholder.
+  void choose_calibration();
   std::filesystem::path next_take_dir(int sentence, int repetition);
   void write_take_init(const std::filesystem::path& take);
 
-  LiveOptions options_;
-  Devices devices_;
-  std::unique_ptr<CaptureSession> capture_;
+  LiveOptions options_;  // its devices: the ones chosen last (guarded by mutex_)
   vision::MarkerSet markers_;
   std::atomic<bool> running_{true};
-  std::thread vision_thread_, audio_thread_, job_thread_, playback_thread_;
+  std::atomic<bool> workers_running_{false};  // the vision and audio workers' own stop
+  std::thread vision_thread_, audio_thread_, playback_thread_;
+  // Set by the job thread only while the vision and audio workers are stopped,
+  // who read them without a lock; the panel's reads take mutex_.
+  Devices devices_;
+  std::shared_ptr<CaptureSession> capture_;           // null while the devices are stopped
+  std::unique_ptr<vision::LiveFaceTracker> tracker_;  // the vision worker's
 
   mutable std::mutex mutex_;  // guards everything below
+  bool devices_changing_ = false;
   // vision
-  std::unique_ptr<vision::LiveFaceTracker> tracker_;
   vision::StereoCalibration calibration_;
   std::optional<vision::StereoCalibration> pending_calibration_;  // for the vision worker to take
   std::string calibration_summary_;
@@ -102,12 +124,11 @@ class LiveSession {
   int img_w_[2] = {0, 0}, img_h_[2] = {0, 0};
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];
-  std::vector<vision::Vec2> truth_[2];
-  bool recording_queued_ = false;  // a take waits in the job queue
-  std::map<int, std::set<int>>
-      sim_cycles_used_;  // sentence → sayings recorded (simulated rig)  // the simulated rig's
-                         // marker pixels in those pictures
+  std::vector<vision::Vec2> truth_[2];  // the simulated rig's marker pixels in those pictures
+  std::map<int, std::set<int>> sim_cycles_used_;  // sentence → sayings recorded (simulated rig)
   std::optional<vision::LipParameters> measured_;
+  int next_marker_ = 0, next_camera_ = 0;  // the tracker's, for the panel
+  bool markers_ready_ = false, neutral_captured_ = false;
   capture::Image latest_[2];  // for chessboard capture and init files
   // audio / lip-sync
   std::shared_ptr<const audio::Predictor> paper_model_, causal_model_;
@@ -136,11 +157,12 @@ class LiveSession {
   std::vector<ui::TakeLine> takes_;
   int chessboard_pairs_ = 0;
   // jobs
-  std::deque<std::pair<std::string, std::function<void()>>> jobs_;
-  std::condition_variable jobs_cv_;
-  std::string job_, job_log_, message_;
+  std::string job_log_, message_;
   std::vector<ui::ScoreLine> scores_;
   std::vector<float> plot_true_[4], plot_pred_[4];
+
+  // Last, so that their threads go first: one for long jobs, one for device changes.
+  JobQueue jobs_, device_jobs_;
 };
 
 }  // namespace speechface::app

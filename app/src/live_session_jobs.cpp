@@ -57,17 +57,24 @@ void LiveSession::write_take_init(const std::filesystem::path& take) {
   }
 }
 
+// Devices do not change while it runs: StartRecording set scripted_recording_,
+// which holds every change off until the take is over.
 void LiveSession::record_take() {
   int sentence = 0, repetition = 0;
+  std::string speaker;
+  const auto capture = this->capture();
   {
     std::lock_guard lock(mutex_);
+    if (!scripted_recording_) {  // stopped while it waited in the queue
+      message_ = "take cancelled";
+      return;
+    }
     std::tie(sentence, repetition) = schedule_[static_cast<size_t>(schedule_position_)];
-    scripted_recording_ = true;
-    recording_queued_ = false;
+    speaker = speaker_;
   }
   const auto dir = next_take_dir(sentence, repetition);
   capture::TakeInfo info;
-  info.speaker = options_.speaker;
+  info.speaker = speaker;
   info.sentence = script_[static_cast<size_t>(sentence)];
   info.repetition = repetition;
   info.calibration_file = "calibration.yml";
@@ -102,9 +109,12 @@ void LiveSession::record_take() {
         return;
       }
     }
-    max_slots = (lead + static_cast<int64_t>(s.take.audio.size()) + tail) * 60 / 16000;
+    const double frame_rate = capture->camera_descriptions().front().fps;
+    max_slots = static_cast<int64_t>(
+        std::ceil(static_cast<double>(lead + static_cast<int64_t>(s.take.audio.size()) + tail) *
+                  frame_rate / 16000.0));
   }
-  capture_->start_recording(dir, info, max_slots);
+  capture->start_recording(dir, info, max_slots);
   {
     std::lock_guard lock(mutex_);
     recording_started_ = std::chrono::steady_clock::now();
@@ -112,13 +122,13 @@ void LiveSession::record_take() {
   }
   while (running_) {
     std::this_thread::sleep_for(20ms);
-    const SessionStatus st = capture_->status();
+    const SessionStatus st = capture->status();
     std::lock_guard lock(mutex_);
     if (!scripted_recording_ || !st.recording) break;
     if (max_slots > 0 && st.recorded_slots >= max_slots) break;
     if (max_slots < 0 && std::chrono::steady_clock::now() - recording_started_ > 120s) break;
   }
-  const std::string status = capture_->stop_recording();
+  const std::string status = capture->stop_recording();
   calibration_.save(dir / "calibration.yml");
   write_take_init(dir);
   {

@@ -32,9 +32,19 @@ ui::DeviceLine line_of(const DeviceStatus& d, bool camera) {
 }  // namespace
 
 void LiveSession::snapshot(ui::PanelSnapshot& s) {
-  const SessionStatus st = capture_->status();
+  SessionStatus st;
+  bool running = false;
+  if (const auto c = capture()) {  // let go at once: a device switch waits for it
+    st = c->status();
+    running = true;
+  }
   std::lock_guard lock(mutex_);
   s.simulated = static_cast<bool>(devices_.rig);
+  s.camera_specs = options_.cameras;
+  s.microphone_spec = options_.microphone;
+  s.frame_rate = options_.frame_rate;
+  s.devices_running = running;
+  s.devices_changing = devices_changing_;
   s.cameras.clear();
   for (const auto& c : st.cameras) {
     s.cameras.push_back(line_of(c, true));
@@ -73,7 +83,9 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     for (const auto& t : truth_[c])
       v.truth.push_back({static_cast<float>(t.x), static_cast<float>(t.y), 1, 1});
   }
-  s.markers_ready = !tracker_->next_to_place(s.next_marker, s.next_camera);
+  s.markers_ready = markers_ready_;
+  s.next_marker = next_marker_;
+  s.next_camera = next_camera_;
   s.measured_valid = measured_.has_value();
   if (measured_) s.measured_lips = *measured_;
   s.speaker = speaker_;
@@ -90,7 +102,7 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
                 .count()
           : 0;
   s.recording_error = st.recording_error;
-  s.neutral_captured = tracker_->neutral_captured();
+  s.neutral_captured = neutral_captured_;
   s.takes = takes_;
   s.chessboard_pairs = chessboard_pairs_;
   s.calibration_summary = calibration_summary_;
@@ -101,7 +113,7 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     s.board_rows = board.inner_rows;
     s.board_square_mm = board.square_mm;
   }
-  s.job = job_;
+  s.job = jobs_.running();
   s.job_log = job_log_;
   s.scores = scores_;
   for (int p = 0; p < 4; ++p) {
@@ -128,6 +140,24 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   s.message = message_;
 }
 
+bool LiveSession::may_change_devices(const std::string& why_not) {
+  std::lock_guard lock(mutex_);
+  if (!why_not.empty()) {
+    message_ = why_not;
+    return false;
+  }
+  if (devices_changing_) {
+    message_ = "the devices are changing already: wait a moment";
+    return false;
+  }
+  if (scripted_recording_) {
+    message_ = "a take is being recorded: stop it before changing the devices";
+    return false;
+  }
+  devices_changing_ = true;
+  return true;
+}
+
 void LiveSession::handle(const ui::PanelCommand& command) {
   std::visit(
       Overloaded{
@@ -149,7 +179,25 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             message_ = "capturing the neutral face: keep still for half a second";
           },
           [&](const ui::StartRecording&) {
-            post_job("recording a take", [this] { record_take(); });
+            {
+              std::lock_guard lock(mutex_);
+              if (scripted_recording_) return;  // one take at a time
+              if (devices_changing_ || !capture_) {
+                message_ = devices_changing_ ? "the devices are changing: record in a moment"
+                                             : "the devices are stopped: Start them first";
+                return;
+              }
+              scripted_recording_ = true;  // no device change until the take is over
+            }
+            post_job("recording a take", [this] {
+              try {
+                record_take();
+              } catch (...) {
+                std::lock_guard lock(mutex_);
+                scripted_recording_ = false;
+                throw;
+              }
+            });
           },
           [&](const ui::StopRecording&) {
             std::lock_guard lock(mutex_);
@@ -182,6 +230,7 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             post_job("calibrating", [this, c] { calibrate(c); });
           },
           [&](const ui::HoldUpChessboard& c) {
+            std::lock_guard lock(mutex_);
             if (devices_.sim_chessboard) devices_.sim_chessboard->store(c.on);
           },
           [&](const ui::UseSimulatedCalibration&) {
@@ -215,10 +264,27 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           },
           [&](const ui::OrbitFace&) {},
           [&](const ui::SetExposureGain& c) {
+            const auto session = capture();
             const std::string why =
-                capture_->set_exposure_gain(c.camera, {c.exposure_us, c.gain_db});
+                session ? session->set_exposure_gain(c.camera, {c.exposure_us, c.gain_db})
+                        : "the devices are stopped";
             std::lock_guard lock(mutex_);
             control_messages_[c.camera] = why;
+          },
+          [&](const ui::UseDevices& c) {
+            ui::UseDevices want = c;
+            std::erase(want.cameras, std::string());
+            if (!may_change_devices(want.cameras.empty() ? "choose at least one camera"
+                                    : want.frame_rate >= 1 && want.frame_rate <= 240
+                                        ? ""
+                                        : "the frame rate must be 1 to 240 fps"))
+              return;
+            device_jobs_.post("switching devices", [this, want] { use_devices(want); });
+          },
+          [&](const ui::SetDevicesRunning& c) {
+            if (!may_change_devices("")) return;
+            device_jobs_.post(c.on ? "starting the devices" : "stopping the devices",
+                              [this, on = c.on] { set_devices_running(on); });
           },
           [&](const ui::RescanDevices&) {
             {

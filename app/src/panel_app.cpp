@@ -35,6 +35,11 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
     for (const auto& d : devices) a.push_back({{"spec", d.spec}, {"description", d.description}});
     return a;
   };
+  j["devices"] = {{"cameras", s.camera_specs},
+                  {"microphone", s.microphone_spec},
+                  {"frame_rate", s.frame_rate},
+                  {"running", s.devices_running},
+                  {"changing", s.devices_changing}};
   j["found_cameras"] = found(s.found_cameras);
   j["found_microphones"] = found(s.found_microphones);
   j["views"] = nlohmann::json::array();

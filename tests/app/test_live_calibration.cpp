@@ -1,4 +1,3 @@
-// Calibration and camera controls in the live session, as the panel drives them.
 // Calibration, as the Calibration tab drives it:
 // the simulated operator holds up the board, pairs are captured from the live
 // cameras (kept only when both see the whole board), and the calibration made
@@ -8,10 +7,8 @@
 #include <chrono>
 #include <thread>
 
-#include "live_session.h"
-#include "test_paths.h"
+#include "live_session_waits.h"
 #include "vision/stereo_calibration.h"
-#include "vision/virtual_camera.h"
 #include "vision/virtual_rig.h"
 
 namespace speechface {
@@ -19,27 +16,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Waits until `done(snapshot)` or the timeout; returns the last snapshot.
-template <class F>
-ui::PanelSnapshot wait_for(app::LiveSession& s, F done, std::chrono::seconds timeout) {
-  ui::PanelSnapshot snap;
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  do {
-    s.snapshot(snap);
-    if (done(snap)) break;
-    std::this_thread::sleep_for(50ms);
-  } while (std::chrono::steady_clock::now() < until);
-  return snap;
-}
-
-// A live session on the simulated rig, markers unplaced and lip-sync off.
-app::LiveOptions quiet_simulated_rig(const std::string& name) {
-  app::LiveOptions o;
-  o.session_dir = test::fresh_temp_dir(name);
-  o.place_markers_from_simulation = false;
-  o.live_on_start = false;
-  return o;
-}
+using test::quiet_simulated_rig;
+using test::wait_for;
 
 TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
   const app::LiveOptions o = quiet_simulated_rig("live-calibration");
@@ -92,26 +70,6 @@ TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
       << "the baseline, mm";
   RecordProperty("rms_px", std::to_string(got.rms_px));
   RecordProperty("epipolar_px", std::to_string(got.epipolar_px));
-}
-
-// The Devices tab's exposure and gain, through the session to the virtual
-// cameras: what the camera took shows in the snapshot, and a value it refuses
-// shows why, for that camera only.
-TEST(LiveDevices, ExposureAndGainReachTheCameras) {
-  app::LiveSession session(quiet_simulated_rig("live-devices"));
-  ui::PanelSnapshot snap = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.cameras.size() == 2; }, 30s);
-  ASSERT_EQ(snap.cameras.size(), 2u);
-  EXPECT_EQ(snap.cameras[1].exposure_us, vision::VirtualCamera::kNominalExposureUs);
-  session.handle(ui::SetExposureGain{1, 4000, 6});
-  session.handle(ui::SetExposureGain{0, 25000, -1});
-  session.snapshot(snap);
-  EXPECT_EQ(snap.cameras[1].exposure_us, 4000);
-  EXPECT_EQ(snap.cameras[1].gain_db, 6);
-  EXPECT_EQ(snap.cameras[1].control_message, "");
-  EXPECT_NE(snap.cameras[0].control_message.find("one frame period"), std::string::npos)
-      << snap.cameras[0].control_message;
-  EXPECT_EQ(snap.cameras[0].exposure_us, vision::VirtualCamera::kNominalExposureUs);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ namespace speechface::ui {
 struct OperatorPanel::Impl {
   detail::CameraViewState views[2];
   detail::CalibrationForm calibration;
+  detail::DeviceForm devices;
 };
 
 OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
@@ -55,7 +56,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
     ImGui::Separator();
     if (ImGui::BeginTabBar("tabs")) {
       if (ImGui::BeginTabItem("Devices")) {
-        detail::draw_devices(s, out);
+        detail::draw_devices(s, impl_->devices, out);
         ImGui::EndTabItem();
       }
       if (ImGui::BeginTabItem("Recording")) {

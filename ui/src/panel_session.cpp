@@ -1,4 +1,4 @@
-// The session tabs: devices, recording, calibration, model.
+// The session tabs: recording, calibration, model.
 #include <imgui.h>
 
 #include <algorithm>
@@ -8,105 +8,6 @@
 #include "panels.h"
 
 namespace speechface::ui::detail {
-namespace {
-
-// Exposure and gain of camera `camera`, sent when the operator lets go of a slider.
-void camera_controls(const DeviceLine& d, int camera, std::vector<PanelCommand>& out) {
-  if (camera < 0 || camera > 1 || (d.exposure_us < 0 && d.gain_db < 0)) return;
-  static float exposure[2], gain[2];
-  static bool held[2][2];  // a slider in the operator's hand keeps its own value
-  ImGui::PushID(camera);
-  if (d.exposure_us >= 0) {
-    if (!held[camera][0]) exposure[camera] = static_cast<float>(d.exposure_us);
-    ImGui::SetNextItemWidth(220);
-    ImGui::SliderFloat("exposure us", &exposure[camera], 10.0f, 16600.0f, "%.0f",
-                       ImGuiSliderFlags_Logarithmic);
-    held[camera][0] = ImGui::IsItemActive();
-    if (ImGui::IsItemDeactivatedAfterEdit())
-      out.push_back(SetExposureGain{camera, exposure[camera], -1});
-  }
-  if (d.gain_db >= 0) {
-    if (!held[camera][1]) gain[camera] = static_cast<float>(d.gain_db);
-    ImGui::SetNextItemWidth(220);
-    ImGui::SliderFloat("gain dB", &gain[camera], 0.0f, 24.0f, "%.1f");
-    held[camera][1] = ImGui::IsItemActive();
-    if (ImGui::IsItemDeactivatedAfterEdit())
-      out.push_back(SetExposureGain{camera, -1, gain[camera]});
-  }
-  if (!d.control_message.empty())
-    ImGui::TextColored({1.0f, 0.4f, 0.3f, 1}, "   %s", d.control_message.c_str());
-  ImGui::PopID();
-}
-
-void device_row(const DeviceLine& d, bool camera) {
-  const ImVec4 ok{0.4f, 0.9f, 0.4f, 1}, bad{1.0f, 0.4f, 0.3f, 1};
-  ImGui::TextColored(d.running ? ok : bad, "%s %s", d.running ? "[on] " : "[off]", d.id.c_str());
-  if (camera) {
-    ImGui::Text("   %.1f fps   %llu frames   %llu incomplete   %llu dropped", d.fps,
-                static_cast<unsigned long long>(d.frames),
-                static_cast<unsigned long long>(d.incomplete),
-                static_cast<unsigned long long>(d.dropped));
-    if (d.missing_packets || d.resent) {
-      ImGui::Text("   packets: %llu missing, %llu resent",
-                  static_cast<unsigned long long>(d.missing_packets),
-                  static_cast<unsigned long long>(d.resent));
-    }
-  } else {
-    ImGui::Text("   %llu samples   %llu xruns", static_cast<unsigned long long>(d.frames),
-                static_cast<unsigned long long>(d.dropped));
-  }
-  if (!d.error.empty()) ImGui::TextColored(bad, "   %s", d.error.c_str());
-}
-
-}  // namespace
-
-void draw_devices(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
-  ImGui::Text("Cameras");
-  for (size_t i = 0; i < s.cameras.size(); ++i) {
-    device_row(s.cameras[i], true);
-    camera_controls(s.cameras[i], static_cast<int>(i), out);
-  }
-  ImGui::Spacing();
-  ImGui::Text("Microphone");
-  device_row(s.microphone, false);
-  // Level meter: -60..0 dBFS.
-  const float level = static_cast<float>(std::clamp((s.audio_level_db + 60.0) / 60.0, 0.0, 1.0));
-  char label[32];
-  std::snprintf(label, sizeof label, "%.0f dBFS", s.audio_level_db);
-  ImGui::ProgressBar(level, {-1, 0}, label);
-  ImGui::Text("audio clock drift %.1f ppm", s.drift_ppm);
-  ImGui::Separator();
-  // What else this machine has: the specs to start speechface with.
-  ImGui::Text("Found on this machine");
-  ImGui::SameLine();
-  ImGui::BeginDisabled(s.scanning_devices);
-  if (ImGui::SmallButton(s.scanning_devices ? "looking..." : "Rescan"))
-    out.push_back(RescanDevices{});
-  ImGui::EndDisabled();
-  const auto in_use = [&](const std::string& spec) {  // "virtual" runs as "virtual:speaker"
-    const auto is = [&](const std::string& id) {
-      return id == spec || id.rfind(spec + ":", 0) == 0;
-    };
-    if (is(s.microphone.id)) return true;
-    for (const auto& c : s.cameras)
-      if (c.id == spec) return true;
-    return false;
-  };
-  const auto found = [&](const char* title, const std::vector<FoundDeviceLine>& devices) {
-    ImGui::TextDisabled("%s", title);
-    for (const auto& d : devices) {
-      const bool used = in_use(d.spec);
-      ImGui::TextColored(used ? ImVec4{0.5f, 0.9f, 0.5f, 1} : ImVec4{0.85f, 0.85f, 0.85f, 1},
-                         "%s %s", used ? "*" : " ", d.spec.c_str());
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.description.c_str());
-    }
-  };
-  found("cameras (--camera)", s.found_cameras);
-  found("microphones (--mic)", s.found_microphones);
-  ImGui::TextWrapped(
-      "* in use. Other devices: quit and run speechface panel --camera SPEC --camera SPEC "
-      "--mic SPEC (speechface devices lists them too).");
-}
 
 void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   static char speaker[64] = "";

@@ -1,6 +1,7 @@
 // The panels of the operator panel, each a function drawing from the snapshot.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "ui/operator_panel.h"
@@ -24,7 +25,18 @@ struct CalibrationForm {
   float square_mm = 25;
 };
 
-void draw_devices(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+// The devices the operator is choosing (Devices tab), as typed or picked.
+struct DeviceForm {
+  char cameras[2][192] = {};
+  char microphone[192] = {};
+  double frame_rate = 60;
+  // What the form was last filled from: it is refilled when the devices in use change.
+  std::vector<std::string> filled_from_cameras;
+  std::string filled_from_microphone;
+  double filled_from_rate = -1;
+};
+
+void draw_devices(const PanelSnapshot& s, DeviceForm& form, std::vector<PanelCommand>& out);
 void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
                       std::vector<PanelCommand>& out);

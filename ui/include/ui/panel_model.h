@@ -63,6 +63,12 @@ struct PanelSnapshot {
   double drift_ppm = 0;
   std::vector<FoundDeviceLine> found_cameras, found_microphones;  // on this machine
   bool scanning_devices = false;
+  // The devices chosen (running, or stopped by the operator), as --camera / --mic specs.
+  std::vector<std::string> camera_specs;
+  std::string microphone_spec;
+  double frame_rate = 60;
+  bool devices_running = false;
+  bool devices_changing = false;  // a switch, stop or start is under way
   // Cameras and markers
   CameraImage views[2];
   std::vector<std::string> marker_names;  // "8.3 left lip corner"
@@ -163,12 +169,22 @@ struct SetExposureGain {
   int camera;
   double exposure_us, gain_db;  // < 0: leave it
 };
+// Stops the devices in use and starts these (specs as --camera and --mic take);
+// when they cannot be opened, the ones in use go on.
+struct UseDevices {
+  std::vector<std::string> cameras;
+  std::string microphone;
+  double frame_rate = 60;
+};
+struct SetDevicesRunning {
+  bool on;
+};
 
 using PanelCommand =
     std::variant<PlaceMarker, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral, StartRecording,
                  StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
                  UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
                  UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace, RescanDevices,
-                 SetExposureGain>;
+                 SetExposureGain, UseDevices, SetDevicesRunning>;
 
 }  // namespace speechface::ui

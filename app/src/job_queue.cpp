@@ -1,0 +1,58 @@
+#include "job_queue.h"
+
+#include <exception>
+
+namespace speechface::app {
+
+JobQueue::JobQueue(Failed failed) : failed_(std::move(failed)), thread_([this] { loop(); }) {}
+
+JobQueue::~JobQueue() {
+  stop();
+}
+
+void JobQueue::post(std::string name, std::function<void()> job) {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    jobs_.emplace_back(std::move(name), std::move(job));
+  }
+  cv_.notify_one();
+}
+
+std::string JobQueue::running() const {
+  std::lock_guard lock(mutex_);
+  return running_;
+}
+
+void JobQueue::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    jobs_.clear();
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void JobQueue::loop() {
+  for (;;) {
+    std::pair<std::string, std::function<void()>> job;
+    {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [&] { return !jobs_.empty() || stopping_; });
+      if (stopping_) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+      running_ = job.first;
+    }
+    try {
+      job.second();
+    } catch (const std::exception& e) {
+      failed_(job.first, e.what());
+    }
+    std::lock_guard lock(mutex_);
+    running_.clear();
+  }
+}
+
+}  // namespace speechface::app

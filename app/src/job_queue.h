@@ -1,0 +1,43 @@
+// Work run one job at a time, in the order posted, on a thread the queue owns:
+// the live session's long jobs (tracking, training, recording) and, on a queue
+// of their own, its device changes, so a switch never waits behind training.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+
+namespace speechface::app {
+
+class JobQueue {
+ public:
+  // `failed` hears of a job that threw: its name and what it said.
+  using Failed = std::function<void(const std::string& job, const std::string& why)>;
+  explicit JobQueue(Failed failed);
+  ~JobQueue();  // stop()
+  JobQueue(const JobQueue&) = delete;
+  JobQueue& operator=(const JobQueue&) = delete;
+
+  void post(std::string name, std::function<void()> job);
+  // The name of the job running now, or "".
+  std::string running() const;
+  // Lets the running job finish, drops the others and joins the thread.
+  void stop();
+
+ private:
+  void loop();
+
+  Failed failed_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::pair<std::string, std::function<void()>>> jobs_;
+  std::string running_;
+  bool stopping_ = false;
+  std::thread thread_;  // last: starts once the rest is there
+};
+
+}  // namespace speechface::app

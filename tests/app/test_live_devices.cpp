@@ -1,0 +1,150 @@
+// The Devices tab through the live session: exposure and gain reach the
+// cameras; the operator switches devices and frame rate, stops and starts
+// them; a device that cannot be opened leaves the ones before running.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "child_process.h"
+#include "live_session_waits.h"
+#include "vision/virtual_camera.h"
+
+namespace speechface {
+namespace {
+
+using namespace std::chrono_literals;
+
+using test::quiet_simulated_rig;
+using test::wait_for;
+
+bool settled(const ui::PanelSnapshot& s) {
+  return !s.devices_changing;
+}
+
+// Both cameras deliver pictures at about `fps` (the counters' one-second estimate).
+bool streaming_at(const ui::PanelSnapshot& s, double fps) {
+  if (s.devices_changing || !s.devices_running || s.cameras.size() != 2) return false;
+  for (const auto& c : s.cameras)
+    if (!c.running || std::abs(c.fps - fps) > 0.1 * fps) return false;
+  return s.views[0].rgba && s.views[1].rgba;
+}
+
+// The Devices tab's exposure and gain, through the session to the virtual
+// cameras: what the camera took shows in the snapshot, and a value it refuses
+// shows why, for that camera only.
+TEST(LiveDevices, ExposureAndGainReachTheCameras) {
+  app::LiveSession session(quiet_simulated_rig("live-devices"));
+  ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.cameras.size() == 2; }, 30s);
+  ASSERT_EQ(snap.cameras.size(), 2u);
+  EXPECT_EQ(snap.cameras[1].exposure_us, vision::VirtualCamera::kNominalExposureUs);
+  session.handle(ui::SetExposureGain{1, 4000, 6});
+  session.handle(ui::SetExposureGain{0, 25000, -1});
+  session.snapshot(snap);
+  EXPECT_EQ(snap.cameras[1].exposure_us, 4000);
+  EXPECT_EQ(snap.cameras[1].gain_db, 6);
+  EXPECT_EQ(snap.cameras[1].control_message, "");
+  EXPECT_NE(snap.cameras[0].control_message.find("one frame period"), std::string::npos)
+      << snap.cameras[0].control_message;
+  EXPECT_EQ(snap.cameras[0].exposure_us, vision::VirtualCamera::kNominalExposureUs);
+}
+
+TEST(LiveDevices, SwitchingFrameRateStoppingAndStartingKeepTheSessionRunning) {
+  app::LiveOptions o = quiet_simulated_rig("live-switch");
+  o.place_markers_from_simulation = true;  // placed again on the new pictures after a switch
+  app::LiveSession session(o);
+  ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return streaming_at(s, 60); }, 60s);
+  ASSERT_TRUE(streaming_at(snap, 60)) << snap.message;
+  EXPECT_EQ(snap.camera_specs, (std::vector<std::string>{"virtual:0", "virtual:1"}));
+  EXPECT_EQ(snap.microphone_spec, "virtual");
+
+  // The same rig at 30 fps: the cameras run at the new rate, the markers are placed again.
+  session.handle(ui::UseDevices{{"virtual:0", "virtual:1"}, "virtual", 30});
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) {
+        return streaming_at(s, 30) && s.frame_rate == 30 && s.markers_ready;
+      },
+      60s);
+  ASSERT_TRUE(streaming_at(snap, 30)) << snap.message;
+  EXPECT_EQ(snap.frame_rate, 30);
+  EXPECT_TRUE(snap.markers_ready);
+  EXPECT_EQ(snap.message.find("now on virtual:0 + virtual:1 + virtual at 30 fps"), 0u)
+      << snap.message;
+
+  // Wrong choices are refused before anything stops.
+  session.handle(ui::UseDevices{{"virtual:0", "virtual:1"}, "virtual", 0});
+  session.snapshot(snap);
+  EXPECT_EQ(snap.message, "the frame rate must be 1 to 240 fps");
+  EXPECT_FALSE(snap.devices_changing);
+  session.handle(ui::UseDevices{{"", ""}, "virtual", 60});
+  session.snapshot(snap);
+  EXPECT_EQ(snap.message, "choose at least one camera");
+
+  // A microphone that cannot be opened: the message says which and why, and
+  // the devices before run again.
+  session.handle(ui::UseDevices{{"virtual:0", "virtual:1"}, "alsa:no_such_pcm", 60});
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) {
+        return s.message.rfind("could not switch", 0) == 0 && streaming_at(s, 30);
+      },
+      60s);
+  EXPECT_NE(snap.message.find("cannot open the capture device"), std::string::npos) << snap.message;
+  EXPECT_NE(snap.message.find("still on virtual:0 + virtual:1 + virtual at 30 fps"),
+            std::string::npos)
+      << snap.message;
+  EXPECT_TRUE(streaming_at(snap, 30)) << snap.message;
+  EXPECT_EQ(snap.microphone_spec, "virtual");
+
+  // Stopped: nothing runs, and what needs the devices says so.
+  session.handle(ui::SetDevicesRunning{false});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return settled(s) && !s.devices_running; }, 30s);
+  ASSERT_FALSE(snap.devices_running);
+  EXPECT_TRUE(snap.cameras.empty());
+  EXPECT_EQ(snap.views[0].rgba, nullptr);
+  session.handle(ui::StartRecording{});
+  session.snapshot(snap);
+  EXPECT_EQ(snap.message, "the devices are stopped: Start them first");
+  EXPECT_FALSE(snap.recording);
+  session.handle(ui::SetExposureGain{0, 4000, -1});
+  session.snapshot(snap);
+  EXPECT_EQ(snap.cameras.size(), 0u);
+
+  // Started again, as they were.
+  session.handle(ui::SetDevicesRunning{true});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return streaming_at(s, 30); }, 60s);
+  EXPECT_TRUE(streaming_at(snap, 30)) << snap.message;
+  EXPECT_EQ(snap.message.find("started virtual:0 + virtual:1 + virtual at 30 fps"), 0u)
+      << snap.message;
+}
+
+// From the simulated rig to two real GigE Vision cameras (arv-fake-gv-camera
+// on loopback) at 30 fps, without a microphone, while the session runs.
+TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
+  auto cam_a = test::start_fake_gige_camera(21);
+  auto cam_b = test::start_fake_gige_camera(22);
+  if (!cam_a || !cam_b)
+    GTEST_SKIP() << "arv-fake-gv-camera-0.8 or loopback aliases (root) unavailable";
+  app::LiveSession session(quiet_simulated_rig("live-gige"));
+  ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return streaming_at(s, 60); }, 60s);
+  ASSERT_TRUE(snap.simulated);
+  session.handle(ui::UseDevices{{"aravis:127.0.0.21", "aravis:127.0.0.22"}, "none", 30});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return streaming_at(s, 30); }, 60s);
+  ASSERT_TRUE(streaming_at(snap, 30)) << snap.message;
+  EXPECT_FALSE(snap.simulated);
+  EXPECT_EQ(snap.cameras[0].id, "aravis:127.0.0.21");
+  EXPECT_EQ(snap.cameras[1].id, "aravis:127.0.0.22");
+  EXPECT_EQ(snap.microphone_spec, "none");
+  EXPECT_NE(snap.calibration_summary.find("not calibrated"), std::string::npos)
+      << snap.calibration_summary;
+  EXPECT_FALSE(snap.markers_ready) << "new cameras: the operator places the markers";
+}
+
+}  // namespace
+}  // namespace speechface
