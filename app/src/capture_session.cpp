@@ -379,6 +379,7 @@ SessionStatus CaptureSession::status() const {
     }
     d.camera = cameras_[c]->counters();
     d.controls = cameras_[c]->exposure_gain();
+    d.control_ranges = cameras_[c]->exposure_gain_ranges();
     d.queue_dropped = camera_state_[c]->queue_dropped;
     {
       std::lock_guard lock(fps_mutex_);

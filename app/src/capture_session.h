@@ -37,6 +37,7 @@ struct DeviceStatus {
   double fps = 0;     // over the last second
   capture::CameraCounters camera;
   capture::ExposureGain controls;  // cameras: what is in effect
+  capture::ExposureGainRanges control_ranges;
   capture::MicrophoneCounters microphone;
   uint64_t queue_dropped = 0;  // frames dropped because the sync thread lagged
 };

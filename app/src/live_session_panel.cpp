@@ -21,7 +21,12 @@ ui::DeviceLine line_of(const DeviceStatus& d, bool camera) {
     l.resent = d.camera.resent_packets;
     l.missing_packets = d.camera.missing_packets;
     l.exposure_us = d.controls.exposure_us;
-    l.gain_db = d.controls.gain_db;
+    l.gain = d.controls.gain;
+    l.exposure_min_us = d.control_ranges.exposure_us.min;
+    l.exposure_max_us = d.control_ranges.exposure_us.max;
+    l.gain_min = d.control_ranges.gain.min;
+    l.gain_max = d.control_ranges.gain.max;
+    l.gain_unit = d.control_ranges.gain_unit;
   } else {
     l.frames = d.microphone.samples;
     l.dropped = d.microphone.xruns;
@@ -266,7 +271,7 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           [&](const ui::SetExposureGain& c) {
             const auto session = capture();
             const std::string why =
-                session ? session->set_exposure_gain(c.camera, {c.exposure_us, c.gain_db})
+                session ? session->set_exposure_gain(c.camera, {c.exposure_us, c.gain})
                         : "the devices are stopped";
             std::lock_guard lock(mutex_);
             control_messages_[c.camera] = why;

@@ -98,6 +98,7 @@ class AravisCamera : public Camera {
       check(error, where + ": gain");
     }
     read_exposure_gain();
+    read_ranges();
     int x = 0, y = 0, w = 0, h = 0;
     arv_camera_get_region(camera_, &x, &y, &w, &h, &error);
     check(error, where + ": region");
@@ -158,17 +159,39 @@ class AravisCamera : public Camera {
       arv_camera_set_exposure_time(camera_, want.exposure_us, &error);
       if (error) return failed("exposure " + std::to_string(std::lround(want.exposure_us)) + " us");
     }
-    if (want.gain_db >= 0) {
+    if (want.gain >= 0) {
       if (!arv_camera_is_gain_available(camera_, nullptr))
         return id + ": this camera has no gain control";
-      arv_camera_set_gain(camera_, want.gain_db, &error);
-      if (error) return failed("gain " + std::to_string(std::lround(want.gain_db)) + " dB");
+      arv_camera_set_gain(camera_, want.gain, &error);
+      if (error) return failed("gain " + std::to_string(std::lround(want.gain)) + " dB");
     }
     read_exposure_gain();  // what the camera took (it rounds to its steps)
     return "";
   }
 
   ExposureGain exposure_gain() const override { return {exposure_us_.load(), gain_db_.load()}; }
+  ExposureGainRanges exposure_gain_ranges() const override {
+    std::lock_guard lock(control_mutex_);
+    return ranges_;
+  }
+
+  // The bounds the camera states for exposure and gain (none where it has no control).
+  void read_ranges() {
+    GError* error = nullptr;
+    ExposureGainRanges r;
+    if (arv_camera_is_exposure_time_available(camera_, nullptr)) {
+      arv_camera_get_exposure_time_bounds(camera_, &r.exposure_us.min, &r.exposure_us.max, &error);
+      if (error) r.exposure_us = {};
+      g_clear_error(&error);
+    }
+    if (arv_camera_is_gain_available(camera_, nullptr)) {
+      arv_camera_get_gain_bounds(camera_, &r.gain.min, &r.gain.max, &error);
+      if (error) r.gain = {};
+      g_clear_error(&error);
+    }
+    std::lock_guard lock(control_mutex_);
+    ranges_ = r;
+  }
 
   // Reads exposure and gain back from the camera (-1 where it has none).
   void read_exposure_gain() {
@@ -310,7 +333,8 @@ class AravisCamera : public Camera {
   SwsContext* sws_ = nullptr;
   CameraDescription description_;
   int64_t clock_offset_ns_ = 0;
-  std::mutex control_mutex_;  // camera_ for set_exposure_gain() against stop()
+  mutable std::mutex control_mutex_;  // camera_ for set_exposure_gain() against stop(); ranges_
+  ExposureGainRanges ranges_;
   std::atomic<double> exposure_us_{-1.0}, gain_db_{-1.0};
   DeviceClock device_clock_;
   bool have_id_ = false;

@@ -8,8 +8,10 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 namespace speechface::capture {
@@ -109,6 +111,56 @@ class V4l2Camera : public Camera {
     if (xioctl(fd_, VIDIOC_STREAMON, &type) < 0) {
       throw std::runtime_error(where + ": cannot start streaming (" + std::strerror(errno) + ")");
     }
+    std::lock_guard lock(control_mutex_);
+    ranges_.gain_unit = "steps";
+    ranges_.exposure_us = control_range(V4L2_CID_EXPOSURE_ABSOLUTE, kExposureStepUs);
+    ranges_.gain = control_range(V4L2_CID_GAIN, 1);
+    read_controls();
+  }
+
+  // Exposure is V4L2_CID_EXPOSURE_ABSOLUTE (in 100 us), set after switching
+  // V4L2_CID_EXPOSURE_AUTO to manual where the driver has it (UVC); gain is
+  // V4L2_CID_GAIN, in the driver's own steps.
+  std::string set_exposure_gain(const ExposureGain& want) override {
+    std::lock_guard lock(control_mutex_);
+    const std::string& id = description_.id;
+    if (fd_ < 0) return id + ": not streaming";
+    const auto refuse = [&](const char* what, const ControlRange& r, const char* unit) {
+      if (!r.available()) return id + ": this camera has no " + what + " control";
+      return id + ": " + what + " must be " + std::to_string(std::lround(r.min)) + " to " +
+             std::to_string(std::lround(r.max)) + unit;
+    };
+    const auto failed = [&](const char* what) {
+      const std::string m = id + ": " + what + ": " + std::strerror(errno);
+      read_controls();
+      return m;
+    };
+    if (want.exposure_us >= 0) {
+      const ControlRange& r = ranges_.exposure_us;
+      if (!r.available() || want.exposure_us < r.min || want.exposure_us > r.max)
+        return refuse("exposure", r, " us");
+      set_control(V4L2_CID_EXPOSURE_AUTO, V4L2_EXPOSURE_MANUAL);  // drivers without it: no matter
+      if (!set_control(V4L2_CID_EXPOSURE_ABSOLUTE,
+                       static_cast<int>(std::lround(want.exposure_us / kExposureStepUs))))
+        return failed("exposure");
+    }
+    if (want.gain >= 0) {
+      const ControlRange& r = ranges_.gain;
+      if (!r.available() || want.gain < r.min || want.gain > r.max) return refuse("gain", r, "");
+      if (!set_control(V4L2_CID_GAIN, static_cast<int>(std::lround(want.gain))))
+        return failed("gain");
+    }
+    read_controls();  // what the driver took
+    return "";
+  }
+
+  ExposureGain exposure_gain() const override {
+    std::lock_guard lock(control_mutex_);
+    return controls_;
+  }
+  ExposureGainRanges exposure_gain_ranges() const override {
+    std::lock_guard lock(control_mutex_);
+    return ranges_;
   }
 
   GrabStatus grab(Frame& out, int timeout_ms) override {
@@ -150,6 +202,7 @@ class V4l2Camera : public Camera {
   }
 
   void stop() override {
+    std::lock_guard lock(control_mutex_);
     if (fd_ < 0) return;
     v4l2_buf_type type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     xioctl(fd_, VIDIOC_STREAMOFF, &type);
@@ -169,6 +222,30 @@ class V4l2Camera : public Camera {
   std::string last_error() const override { return error_; }
 
  private:
+  static constexpr double kExposureStepUs = 100;  // V4L2_CID_EXPOSURE_ABSOLUTE's unit
+
+  // The control's range times `scale`, or none when the driver lacks it.
+  ControlRange control_range(uint32_t id, double scale) const {
+    v4l2_queryctrl q{};
+    q.id = id;
+    if (xioctl(fd_, VIDIOC_QUERYCTRL, &q) < 0 || (q.flags & V4L2_CTRL_FLAG_DISABLED)) return {};
+    return {q.minimum * scale, q.maximum * scale};
+  }
+  bool set_control(uint32_t id, int value) const {
+    v4l2_control c{id, value};
+    return xioctl(fd_, VIDIOC_S_CTRL, &c) == 0;
+  }
+  double get_control(uint32_t id, double scale) const {
+    v4l2_control c{id, 0};
+    return xioctl(fd_, VIDIOC_G_CTRL, &c) == 0 ? c.value * scale : -1.0;
+  }
+  void read_controls() {
+    controls_.exposure_us = ranges_.exposure_us.available()
+                                ? get_control(V4L2_CID_EXPOSURE_ABSOLUTE, kExposureStepUs)
+                                : -1.0;
+    controls_.gain = ranges_.gain.available() ? get_control(V4L2_CID_GAIN, 1) : -1.0;
+  }
+
   std::string path_;
   CameraSettings settings_;
   int fd_ = -1;
@@ -177,6 +254,9 @@ class V4l2Camera : public Camera {
   std::vector<std::pair<void*, size_t>> maps_;
   std::atomic<uint64_t> completed_{0}, incomplete_{0}, timeouts_{0};
   std::string error_;
+  mutable std::mutex control_mutex_;  // fd_ for the controls against stop(); the two below
+  ExposureGainRanges ranges_;
+  ExposureGain controls_;
 };
 
 }  // namespace

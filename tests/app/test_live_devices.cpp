@@ -38,11 +38,16 @@ TEST(LiveDevices, ExposureAndGainReachTheCameras) {
       session, [](const ui::PanelSnapshot& s) { return s.cameras.size() == 2; }, 30s);
   ASSERT_EQ(snap.cameras.size(), 2u);
   EXPECT_EQ(snap.cameras[1].exposure_us, vision::VirtualCamera::kNominalExposureUs);
+  // The sliders' ranges: exposure up to one frame period, gain in dB.
+  EXPECT_EQ(snap.cameras[1].exposure_min_us, vision::VirtualCamera::kMinExposureUs);
+  EXPECT_NEAR(snap.cameras[1].exposure_max_us, 1e6 / 60, 1e-6);
+  EXPECT_EQ(snap.cameras[1].gain_max, vision::VirtualCamera::kMaxGainDb);
+  EXPECT_EQ(snap.cameras[1].gain_unit, "dB");
   session.handle(ui::SetExposureGain{1, 4000, 6});
   session.handle(ui::SetExposureGain{0, 25000, -1});
   session.snapshot(snap);
   EXPECT_EQ(snap.cameras[1].exposure_us, 4000);
-  EXPECT_EQ(snap.cameras[1].gain_db, 6);
+  EXPECT_EQ(snap.cameras[1].gain, 6);
   EXPECT_EQ(snap.cameras[1].control_message, "");
   EXPECT_NE(snap.cameras[0].control_message.find("one frame period"), std::string::npos)
       << snap.cameras[0].control_message;
@@ -70,6 +75,7 @@ TEST(LiveDevices, SwitchingFrameRateStoppingAndStartingKeepTheSessionRunning) {
   ASSERT_TRUE(streaming_at(snap, 30)) << snap.message;
   EXPECT_EQ(snap.frame_rate, 30);
   EXPECT_TRUE(snap.markers_ready);
+  EXPECT_NEAR(snap.cameras[0].exposure_max_us, 1e6 / 30, 1e-6) << "one frame period at 30 fps";
   EXPECT_EQ(snap.message.find("now on virtual:0 + virtual:1 + virtual at 30 fps"), 0u)
       << snap.message;
 

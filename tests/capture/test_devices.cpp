@@ -270,9 +270,17 @@ TEST(GigE, ExposureAndGainChangeWhileStreaming) {
   };
   ASSERT_TRUE(next_frame());
   EXPECT_TRUE(is_fake_pattern(f.image));  // scale 1 at the camera's defaults
+  // The camera states what it takes; the panel's sliders span it.
+  const capture::ExposureGainRanges ranges = camera->exposure_gain_ranges();
+  ASSERT_TRUE(ranges.exposure_us.available() && ranges.gain.available());
+  EXPECT_LE(ranges.exposure_us.min, 20000);
+  EXPECT_GE(ranges.exposure_us.max, 20000);
+  EXPECT_LE(ranges.gain.min, 1.0);
+  EXPECT_GE(ranges.gain.max, 1.0);
+  EXPECT_EQ(ranges.gain_unit, "dB");
   EXPECT_EQ(camera->set_exposure_gain({20000, 1.0}), "");
   EXPECT_NEAR(camera->exposure_gain().exposure_us, 20000, 1);
-  EXPECT_NEAR(camera->exposure_gain().gain_db, 1.0, 0.01);
+  EXPECT_NEAR(camera->exposure_gain().gain, 1.0, 0.01);
   const double scale = 1 + 1.0 + std::log10(2.0);
   const auto scaled = [&](const capture::Image& img, uint64_t frame_id) {
     for (int y = 0; y < img.height; ++y) {

@@ -28,7 +28,7 @@ TEST(VirtualCamera, ExposureAndGainScaleThePicture) {
   plain.start();
   bright.start();
   EXPECT_EQ(plain.exposure_gain().exposure_us, VirtualCamera::kNominalExposureUs);
-  EXPECT_EQ(plain.exposure_gain().gain_db, 0.0);
+  EXPECT_EQ(plain.exposure_gain().gain, 0.0);
   // Half the exposure and +6.02 dB: the same picture, to rounding.
   ASSERT_EQ(bright.set_exposure_gain({VirtualCamera::kNominalExposureUs / 2, 20 * std::log10(2.0)}),
             "");

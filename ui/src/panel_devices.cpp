@@ -14,25 +14,31 @@ namespace {
 
 const ImVec4 kOk{0.4f, 0.9f, 0.4f, 1}, kBad{1.0f, 0.4f, 0.3f, 1};
 
-// Exposure and gain of camera `camera`, sent when the operator lets go of a slider.
+// Exposure and gain of camera `camera` over the ranges the camera states,
+// sent when the operator lets go of a slider.
 void camera_controls(const DeviceLine& d, int camera, std::vector<PanelCommand>& out) {
-  if (camera < 0 || camera > 1 || (d.exposure_us < 0 && d.gain_db < 0)) return;
+  const bool has_exposure = d.exposure_us >= 0 && d.exposure_max_us > d.exposure_min_us;
+  const bool has_gain = d.gain >= 0 && d.gain_max > d.gain_min;
+  if (camera < 0 || camera > 1 || (!has_exposure && !has_gain)) return;
   static float exposure[2], gain[2];
   static bool held[2][2];  // a slider in the operator's hand keeps its own value
   ImGui::PushID(camera);
-  if (d.exposure_us >= 0) {
+  if (has_exposure) {
     if (!held[camera][0]) exposure[camera] = static_cast<float>(d.exposure_us);
     ImGui::SetNextItemWidth(220);
-    ImGui::SliderFloat("exposure us", &exposure[camera], 10.0f, 16600.0f, "%.0f",
-                       ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("exposure us", &exposure[camera],
+                       static_cast<float>(std::max(1.0, d.exposure_min_us)),
+                       static_cast<float>(d.exposure_max_us), "%.0f", ImGuiSliderFlags_Logarithmic);
     held[camera][0] = ImGui::IsItemActive();
     if (ImGui::IsItemDeactivatedAfterEdit())
       out.push_back(SetExposureGain{camera, exposure[camera], -1});
   }
-  if (d.gain_db >= 0) {
-    if (!held[camera][1]) gain[camera] = static_cast<float>(d.gain_db);
+  if (has_gain) {
+    if (!held[camera][1]) gain[camera] = static_cast<float>(d.gain);
+    const std::string label = "gain " + d.gain_unit;
     ImGui::SetNextItemWidth(220);
-    ImGui::SliderFloat("gain dB", &gain[camera], 0.0f, 24.0f, "%.1f");
+    ImGui::SliderFloat(label.c_str(), &gain[camera], static_cast<float>(d.gain_min),
+                       static_cast<float>(d.gain_max), d.gain_unit == "dB" ? "%.1f" : "%.0f");
     held[camera][1] = ImGui::IsItemActive();
     if (ImGui::IsItemDeactivatedAfterEdit())
       out.push_back(SetExposureGain{camera, -1, gain[camera]});

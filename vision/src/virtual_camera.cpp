@@ -27,15 +27,20 @@ VirtualCamera::VirtualCamera(std::shared_ptr<const VirtualRig> rig, int camera, 
 std::string VirtualCamera::set_exposure_gain(const capture::ExposureGain& want) {
   const double period_us = 1e6 / settings_.fps;
   const std::string id = description().id;
-  if (want.exposure_us >= 0 && !(want.exposure_us >= 10 && want.exposure_us <= period_us)) {
+  if (want.exposure_us >= 0 &&
+      !(want.exposure_us >= kMinExposureUs && want.exposure_us <= period_us)) {
     return id + ": exposure must be 10 us to one frame period (" +
            std::to_string(static_cast<int>(period_us)) + " us at " +
            std::to_string(static_cast<int>(settings_.fps)) + " fps)";
   }
-  if (want.gain_db > 24) return id + ": gain must be 0 to 24 dB";
+  if (want.gain > kMaxGainDb) return id + ": gain must be 0 to 24 dB";
   if (want.exposure_us >= 0) exposure_us_ = want.exposure_us;
-  if (want.gain_db >= 0) gain_db_ = want.gain_db;
+  if (want.gain >= 0) gain_db_ = want.gain;
   return "";
+}
+
+capture::ExposureGainRanges VirtualCamera::exposure_gain_ranges() const {
+  return {{kMinExposureUs, 1e6 / settings_.fps}, {0, kMaxGainDb}, "dB"};
 }
 
 capture::CameraDescription VirtualCamera::description() const {

@@ -44,7 +44,21 @@ enum class GrabStatus : int { kInvalid = 0, kFrame = 1, kTimeout = 2, kEnded = 3
 // Exposure and gain of a streaming camera: the operator's controls.
 struct ExposureGain {
   double exposure_us = -1.0;  // < 0: unknown, or (when setting) leave it
-  double gain_db = -1.0;
+  double gain = -1.0;         // in the camera's gain unit (ExposureGainRanges)
+};
+
+// What one control takes; max < min: the camera has no such control.
+struct ControlRange {
+  double min = 0, max = -1;
+  bool available() const { return max >= min; }
+};
+
+// What a camera's exposure and gain take, known after start().
+struct ExposureGainRanges {
+  ControlRange exposure_us, gain;
+  // "dB" for GigE / USB3 Vision and the virtual rig; V4L2 gain is in the
+  // driver's own steps, which have no unit.
+  std::string gain_unit = "dB";
 };
 
 class Camera {
@@ -68,6 +82,7 @@ class Camera {
   }
   // What is in effect, as the camera reported it after start() or the last set.
   virtual ExposureGain exposure_gain() const { return {}; }
+  virtual ExposureGainRanges exposure_gain_ranges() const { return {}; }
 };
 
 }  // namespace speechface::capture

@@ -6,8 +6,10 @@
 // libv4l2's libv4lconvert). The frame rate is asked for with VIDIOC_S_PARM.
 // The driver's buffer sequence numbers are the frame sequence, so drops show
 // as gaps; buffers flagged V4L2_BUF_FLAG_ERROR are delivered as kIncomplete.
+// Exposure is V4L2_CID_EXPOSURE_ABSOLUTE (100 us steps, automatic exposure
+// switched to manual first) and gain V4L2_CID_GAIN, in the driver's own steps.
 // No device is available on the development machines: only opening errors
-// and discovery are tested here.
+// and discovery are tested here; streaming and the controls are not.
 #pragma once
 
 #include <memory>

@@ -17,8 +17,11 @@ struct DeviceLine {
   std::string error;
   double fps = 0;
   uint64_t frames = 0, incomplete = 0, dropped = 0, resent = 0, missing_packets = 0;
-  double exposure_us = -1, gain_db = -1;  // cameras; < 0: no such control
-  std::string control_message;            // why the last change was refused
+  double exposure_us = -1, gain = -1;                // cameras; < 0: no such control
+  double exposure_min_us = 0, exposure_max_us = -1;  // what the camera takes (max < min: nothing)
+  double gain_min = 0, gain_max = -1;
+  std::string gain_unit;        // "dB", or "steps" (V4L2: the driver's own)
+  std::string control_message;  // why the last change was refused
 };
 
 struct FoundDeviceLine {
@@ -167,7 +170,7 @@ struct OrbitFace {
 struct RescanDevices {};
 struct SetExposureGain {
   int camera;
-  double exposure_us, gain_db;  // < 0: leave it
+  double exposure_us, gain;  // < 0: leave it; gain in the camera's unit
 };
 // Stops the devices in use and starts these (specs as --camera and --mic take);
 // when they cannot be opened, the ones in use go on.

@@ -36,8 +36,10 @@ class VirtualCamera : public capture::Camera {
   std::string last_error() const override { return {}; }
   std::string set_exposure_gain(const capture::ExposureGain& want) override;
   capture::ExposureGain exposure_gain() const override { return {exposure_us_, gain_db_}; }
+  capture::ExposureGainRanges exposure_gain_ranges() const override;
 
   static constexpr double kNominalExposureUs = 8000;
+  static constexpr double kMinExposureUs = 10, kMaxGainDb = 24;
 
  private:
   std::shared_ptr<const VirtualRig> rig_;
