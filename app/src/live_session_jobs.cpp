@@ -6,6 +6,7 @@
 #include "assets.h"
 #include "audio/corpus.h"
 #include "audio/evaluation.h"
+#include "corpus_evaluation.h"
 #include "image_file.h"
 #include "live_session.h"
 #include "model_building.h"
@@ -225,12 +226,22 @@ void LiveSession::train() {
 void LiveSession::evaluate() {
   std::filesystem::path corpus = options_.session_dir / "corpus";
   if (!std::filesystem::exists(corpus / "takes.csv")) corpus = cache_dir() / "demo" / "corpus";
-  const auto takes = audio::load_corpus(audio::open_corpus(corpus), audio::FeatureOptions{});
-  const audio::Evaluation ev = audio::cross_validate_by_repetition(takes, audio::ModelSettings{});
+  // The paper's mode and the causal one, each with its own features: what
+  // going without look-ahead costs.
+  const audio::Corpus c = audio::open_corpus(corpus);
+  const audio::ModelSettings paper;
+  log("evaluating the paper's mode on " + corpus.string());
+  const audio::Evaluation ev = evaluate_corpus(c, paper, false).front().evaluation;
+  log("evaluating the causal mode on " + corpus.string());
+  const audio::Evaluation causal =
+      evaluate_corpus(c, audio::causal_settings(paper), false).front().evaluation;
   std::lock_guard lock(mutex_);
   scores_.clear();
-  for (const auto& p : ev.params) scores_.push_back({p.name, p.eps, p.rho});
-  scores_.push_back({"mean", ev.mean_eps, ev.mean_rho});
+  for (size_t p = 0; p < ev.params.size() && p < causal.params.size(); ++p) {
+    scores_.push_back({ev.params[p].name, ev.params[p].eps, ev.params[p].rho, causal.params[p].eps,
+                       causal.params[p].rho});
+  }
+  scores_.push_back({"mean", ev.mean_eps, ev.mean_rho, causal.mean_eps, causal.mean_rho});
   for (int p = 0; p < 4; ++p) {
     plot_true_[p].clear();
     plot_pred_[p].clear();

@@ -1,6 +1,8 @@
 #include "model_building.h"
 
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "assets.h"
 #include "audio/corpus.h"
@@ -58,10 +60,16 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
 }
 
 std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir) {
-  if (!std::filesystem::exists(dir / "takes.csv")) {
+  const auto stamp = dir / "made_by.txt";
+  const std::string made_by = "speechface demo corpus " + std::to_string(kDemoCorpusVersion);
+  std::string found;
+  if (std::ifstream in(stamp); in) std::getline(in, found);
+  if (!std::filesystem::exists(dir / "takes.csv") || found != made_by) {
+    std::filesystem::remove_all(dir);  // an older speaker's takes: none of them stay
     audio::DemoCorpusOptions o;
     o.sentences = capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"));
     audio::write_demo_corpus(dir, o);
+    std::ofstream(stamp) << made_by << '\n';
   }
   return dir;
 }

@@ -20,7 +20,12 @@ struct LipSyncModels {
 LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus,
                                     const std::filesystem::path& model_dir);
 
-// The demo corpus of the simulated speaker (made in `dir` when missing).
+// The demo corpus of the simulated speaker, made in `dir` (a cache: its old
+// contents go) when missing or made by another version of the speaker.
 std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir);
+
+// Raise when the simulated speaker or the demo corpus it makes changes, so
+// that corpora cached by an older speechface are made again.
+inline constexpr int kDemoCorpusVersion = 2;
 
 }  // namespace speechface::app

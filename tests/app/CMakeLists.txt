@@ -1,5 +1,5 @@
 find_package(nlohmann_json REQUIRED)
 speechface_test(app_tests SERIAL
-  SOURCES test_cli.cpp test_live_calibration.cpp test_live_devices.cpp test_pipeline.cpp test_panel.cpp
+  SOURCES test_cli.cpp test_live_calibration.cpp test_live_devices.cpp test_live_model.cpp test_pipeline.cpp test_panel.cpp
   LIBS speechface_app speechface_synthetic_corpus nlohmann_json::nlohmann_json)
 add_dependencies(app_tests speechface)

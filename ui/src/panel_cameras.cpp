@@ -194,6 +194,13 @@ void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
     out.push_back(SetAudioOut{audio});
   ImGui::Text("latency %.0f ms (95%% %.0f ms), look-ahead %.0f ms   %s", s.latency_ms,
               s.latency_p95_ms, s.lookahead_ms, s.audio_out_status.c_str());
+  if (s.scores.empty()) {
+    ImGui::TextDisabled("Evaluate (Model tab) measures what the causal mode costs in accuracy.");
+  } else {  // the mean row
+    const ScoreLine& m = s.scores.back();
+    ImGui::TextDisabled("held out: paper's mode rho %.3f eps %.3f, causal rho %.3f eps %.3f", m.rho,
+                        m.eps, m.causal_rho, m.causal_eps);
+  }
   static const char* names[4] = {"v1 width", "v2 opening", "v3 jaw", "v4 lower lip"};
   const float h = (ImGui::GetContentRegionAvail().y - 8) / 4 - 4;
   for (int p = 0; p < 4; ++p) {

@@ -136,19 +136,18 @@ void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   if (!s.scores.empty()) {
     ImGui::Separator();
     ImGui::Text("Held-out repetitions (Table 2)");
-    if (ImGui::BeginTable("scores", 3, ImGuiTableFlags_Borders)) {
-      ImGui::TableSetupColumn("parameter");
-      ImGui::TableSetupColumn("eps");
-      ImGui::TableSetupColumn("rho");
+    if (ImGui::BeginTable("scores", 5, ImGuiTableFlags_Borders)) {
+      for (const char* heading : {"parameter", "eps", "rho", "causal eps", "causal rho"})
+        ImGui::TableSetupColumn(heading);
       ImGui::TableHeadersRow();
       for (const auto& l : s.scores) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::Text("%s", l.name.c_str());
-        ImGui::TableNextColumn();
-        ImGui::Text("%.4f", l.eps);
-        ImGui::TableNextColumn();
-        ImGui::Text("%.4f", l.rho);
+        for (const double v : {l.eps, l.rho, l.causal_eps, l.causal_rho}) {
+          ImGui::TableNextColumn();
+          ImGui::Text("%.4f", v);
+        }
       }
       ImGui::EndTable();
     }

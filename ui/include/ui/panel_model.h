@@ -52,9 +52,10 @@ struct TakeLine {
   bool tracked = false;
 };
 
-struct ScoreLine {
+struct ScoreLine {  // one row of Table 2, for the paper's mode and the causal one
   std::string name;
   double eps = 0, rho = 0;
+  double causal_eps = 0, causal_rho = 0;
 };
 
 struct PanelSnapshot {
@@ -100,8 +101,7 @@ struct PanelSnapshot {
   // Model
   std::string job;  // the background job running now, or ""
   std::string job_log;
-  std::vector<ScoreLine> scores;  // Table 2
-  double mean_rho = 0;
+  std::vector<ScoreLine> scores;  // Table 2; the last row is the mean
   std::vector<float> plot_true[4], plot_pred[4];
   std::string model_summary;
   // Live lip-sync
