@@ -19,7 +19,7 @@ add_module(render
     src/mpeg4.cpp
     src/offscreen.cpp
     src/scene_framebuffer.cpp
-    src/texture_target.cpp
+    src/window_region.cpp
   PUBLIC
     glm::glm
   PRIVATE

@@ -11,13 +11,15 @@
 #include "render/fap_deformer.h"
 #include "render/lip_faps.h"
 #include "render/offscreen.h"
-#include "render/texture_target.h"
+#include "render/window_region.h"
 #include "ui/operator_panel.h"
 
 namespace speechface::app {
 namespace {
 
-// Where a frame's time goes, averaged over the last second.
+// Where a frame's time goes, averaged over the last second. face: deforming
+// the mesh for the newest lips; the GL work is queued during ui and done in
+// swap, where llvmpipe rasterises the whole frame.
 struct FrameCost {
   double poll_ms = 0, face_ms = 0, ui_ms = 0, swap_ms = 0;
 };
@@ -62,6 +64,8 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
     for (const auto& mk : s.views[c].truth) t.push_back({{"x", mk.x}, {"y", mk.y}});
     j["truth"].push_back(t);
   }
+  const ui::ScreenRect f = panel.face_rect();
+  j["face"] = {{"x", f.x}, {"y", f.y}, {"w", f.w}, {"h", f.h}};
   j["next_marker"] = s.next_marker;
   j["next_camera"] = s.next_camera;
   j["markers_ready"] = s.markers_ready;
@@ -105,14 +109,12 @@ int run_panel(const PanelAppOptions& o) {
   const render::FaceModel face = render::make_default_face(0.55f);  // light for software GL
   render::FaceRenderer renderer(face, asset_path("shaders"));
   const render::FapDeformer deformer(face);
-  render::TextureTarget target(400, 460, render::live_antialiasing());  // scaled up by the panel
+  render::WindowRegionTarget target(render::live_antialiasing());
   ui::OperatorPanel panel;
   ui::PanelSnapshot snap;
   std::vector<ui::PanelCommand> commands;
   std::vector<glm::vec3> positions;
   render::FaceView view;
-  view.width = target.width();
-  view.height = target.height();
   view.distance_mm = 560;
   const float bg[3] = {0.13f, 0.14f, 0.17f};
   if (o.wait_for_model) session.wait_for_model(60);
@@ -130,20 +132,7 @@ int run_panel(const PanelAppOptions& o) {
     const auto frame_start = Clock::now();
     window.poll();
     const auto t_poll = Clock::now();
-    // The face, with the newest lips.
-    int64_t audio_ns = 0;
-    const auto lips = session.face_lips(&audio_ns);
-    deformer.apply(render::lips_to_faps(lips, face.fapu, 0, deformer.lower_lip_per_jaw()),
-                   positions);
-    renderer.update(positions);
-    target.begin();
-    renderer.draw(view, bg);
-    target.end();
-    const auto t_face = Clock::now();
     session.snapshot(snap);
-    snap.face_texture = target.texture();
-    snap.face_width = target.width();
-    snap.face_height = target.height();
     snap.face_yaw = view.yaw_deg;
     snap.face_pitch = view.pitch_deg;
     snap.face_distance = view.distance_mm;
@@ -151,7 +140,21 @@ int run_panel(const PanelAppOptions& o) {
     window.new_frame();
     commands.clear();
     panel.draw(snap, commands);
-    window.render();
+    // The face, with the newest lips (read as late as can be), where the panel left room.
+    const auto t_face = Clock::now();
+    int64_t audio_ns = 0;
+    const auto lips = session.face_lips(&audio_ns);
+    deformer.apply(render::lips_to_faps(lips, face.fapu, 0, deformer.lower_lip_per_jaw()),
+                   positions);
+    renderer.update(positions);
+    const auto t_faced = Clock::now();
+    const auto [fx, fy, fw, fh] = window.framebuffer_rect(panel.face_rect());
+    window.render([&] {
+      if (fw <= 0 || fh <= 0) return;
+      target.begin(fx, fy, fw, fh, view);
+      renderer.draw(view, bg);
+      target.end();
+    });
     const auto t_ui = Clock::now();
     ++frames;
     const bool last = o.frames > 0 && frames >= o.frames;
@@ -160,8 +163,8 @@ int run_panel(const PanelAppOptions& o) {
     const auto t_swap = Clock::now();
     session.face_shown(audio_ns, capture::monotonic_ns());
     cost_sum.poll_ms += ms(frame_start, t_poll);
-    cost_sum.face_ms += ms(t_poll, t_face);
-    cost_sum.ui_ms += ms(t_face, t_ui);
+    cost_sum.face_ms += ms(t_face, t_faced);
+    cost_sum.ui_ms += ms(t_poll, t_face) + ms(t_faced, t_ui);
     cost_sum.swap_ms += ms(t_ui, t_swap);
     for (const auto& c : commands) {
       if (const auto* orbit = std::get_if<ui::OrbitFace>(&c)) {

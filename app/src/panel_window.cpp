@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <stdexcept>
@@ -61,6 +62,7 @@ PanelWindow::PanelWindow(int width, int height, const char* title) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_DEPTH_BITS, 24);  // the face is drawn straight into the window
   window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
   if (!window_) {
     glfwTerminate();
@@ -108,7 +110,7 @@ void PanelWindow::new_frame() {
   g_pressed_this_frame.clear();
 }
 
-void PanelWindow::render() {
+void PanelWindow::render(const std::function<void()>& beneath) {
   ImGui::Render();
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
@@ -116,8 +118,20 @@ void PanelWindow::render() {
   // The panel's windows draw no background (they tile the screen): this is it.
   const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
   glClearColor(bg.x, bg.y, bg.z, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  glClear(GL_COLOR_BUFFER_BIT);  // the face clears the depth of its own rectangle
+  if (beneath) {
+    beneath();
+    glViewport(0, 0, w, h);
+  }
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());  // sets the GL state it needs
+}
+
+std::array<int, 4> PanelWindow::framebuffer_rect(const ui::ScreenRect& r) const {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
+  const float bottom = io.DisplaySize.y - (r.y + r.h);
+  return {static_cast<int>(std::lround(r.x * sx)), static_cast<int>(std::lround(bottom * sy)),
+          static_cast<int>(std::lround(r.w * sx)), static_cast<int>(std::lround(r.h * sy))};
 }
 
 render::RgbImage PanelWindow::read_back() const {

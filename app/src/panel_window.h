@@ -4,9 +4,12 @@
 // and render(), then present() and pace().
 #pragma once
 
+#include <array>
 #include <chrono>
+#include <functional>
 
 #include "render/offscreen.h"
+#include "ui/operator_panel.h"
 
 struct GLFWwindow;
 
@@ -23,8 +26,12 @@ class PanelWindow {
   bool should_close() const;
   void poll();
   void new_frame();  // ImGui's
-  // Renders ImGui over a cleared back buffer.
-  void render();
+  // Clears the back buffer, calls `beneath` (the face, drawn into its
+  // rectangle), and renders ImGui over it.
+  void render(const std::function<void()>& beneath = {});
+  // A rectangle in ImGui's screen pixels (top left origin) in framebuffer
+  // pixels from the bottom left, as glViewport takes it: x, y, width, height.
+  std::array<int, 4> framebuffer_rect(const ui::ScreenRect& r) const;
   // The back buffer as it will be shown (after render()).
   render::RgbImage read_back() const;
   void present();  // swaps

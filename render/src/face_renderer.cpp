@@ -93,9 +93,12 @@ void FaceRenderer::update(const std::vector<glm::vec3>& positions) {
 
 void FaceRenderer::draw(const FaceView& v, const float background[3]) {
   Impl& s = *impl_;
-  glViewport(0, 0, v.width, v.height);
+  glViewport(v.x, v.y, v.width, v.height);
+  glScissor(v.x, v.y, v.width, v.height);  // the clear stays inside the view
+  glEnable(GL_SCISSOR_TEST);
   glClearColor(background[0], background[1], background[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);  // closed meshes; the mouth cavity faces inward
   const float yaw = glm::radians(v.yaw_deg), pitch = glm::radians(v.pitch_deg);

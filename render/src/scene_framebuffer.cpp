@@ -44,11 +44,12 @@ void SceneFramebuffer::bind() {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
 }
 
-void SceneFramebuffer::resolve_into(unsigned fbo) {
+void SceneFramebuffer::resolve_into(unsigned fbo, int x, int y) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);  // a multisample resolve, or a copy
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);  // the caller binds what it draws into next
 }
 
 }  // namespace speechface::render

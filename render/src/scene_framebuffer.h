@@ -14,8 +14,9 @@ class SceneFramebuffer {
   SceneFramebuffer(const SceneFramebuffer&) = delete;
   SceneFramebuffer& operator=(const SceneFramebuffer&) = delete;
 
-  void bind();                      // for drawing the scene
-  void resolve_into(unsigned fbo);  // the finished image into fbo (same size)
+  void bind();  // for drawing the scene
+  // The finished image into fbo, its bottom left corner at (x, y) there.
+  void resolve_into(unsigned fbo, int x = 0, int y = 0);
 
  private:
   void release();

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <thread>
 
@@ -120,6 +121,30 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   EXPECT_EQ(png_size(dir / "panel.png"), (std::pair<int, int>{1600, 900}));
   const json s = read_state(dir / "state.json");
   ASSERT_FALSE(s.is_null());
+  // The face is drawn in the rectangle the panel left for it: skin in its
+  // middle, the face view's own background in its corners.
+  const cv::Mat shot = cv::imread((dir / "panel.png").string(), cv::IMREAD_COLOR);  // BGR
+  ASSERT_FALSE(shot.empty());
+  const json& f = s["face"];
+  const int fx = f["x"].get<int>(), fy = f["y"].get<int>();
+  const int fw = f["w"].get<int>(), fh = f["h"].get<int>();
+  ASSERT_GT(fw, 300);
+  ASSERT_GT(fh, 300);
+  const auto pixel = [&](int x, int y) { return shot.at<cv::Vec3b>(y, x); };
+  int skin = 0, n = 0;
+  for (int y = fy + fh * 45 / 100; y < fy + fh * 55 / 100; y += 4) {  // cheeks and nose
+    for (int x = fx + fw * 35 / 100; x < fx + fw * 65 / 100; x += 4, ++n) {
+      const cv::Vec3b p = pixel(x, y);
+      skin += p[2] > 120 && p[2] > p[1] && p[1] > p[0];  // red over green over blue
+    }
+  }
+  EXPECT_GT(skin, n * 9 / 10) << skin << " of " << n << " pixels skin-coloured";
+  for (const auto& [x, y] : {std::pair{fx + 3, fy + 3}, std::pair{fx + fw - 4, fy + fh - 4}}) {
+    const cv::Vec3b p = pixel(x, y);  // 0.13, 0.14, 0.17 of full scale
+    EXPECT_NEAR(p[2], 33, 2);
+    EXPECT_NEAR(p[1], 36, 2);
+    EXPECT_NEAR(p[0], 43, 2);
+  }
   EXPECT_EQ(s["frames"], 240);
   EXPECT_TRUE(s["simulated"].get<bool>());
   // The Devices tab lists what this machine has, the simulated rig included.

@@ -1,11 +1,15 @@
 // Rendering under a display (Xvfb + Mesa in CI): pictures of the face.
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
+
+#include <array>
 
 #include "render/face_model.h"
 #include "render/face_renderer.h"
 #include "render/fap_deformer.h"
 #include "render/lip_faps.h"
 #include "render/offscreen.h"
+#include "render/window_region.h"
 #include "test_paths.h"
 
 namespace speechface::render {
@@ -129,6 +133,73 @@ TEST(Render, WithoutMultisamplingOnlyTheEdgesDiffer) {
   EXPECT_GT(static_cast<double>(edges_blended) / edges, 0.08);  // ~1 in 3 straddles the edge
   RecordProperty("edge_pixels_blended_by_msaa",
                  std::to_string(edges_blended) + " of " + std::to_string(edges));
+}
+
+// The panel's face view: the face drawn into a rectangle of a framebuffer that
+// holds something else, straight in or through a multisampled scene resolved
+// there. Outside the rectangle nothing changes; inside, the two agree but at
+// the face's edges.
+TEST(Render, TheFaceGoesIntoItsRectangleOfTheFramebuffer) {
+  constexpr int kW = 400, kH = 300, kX = 120, kY = 40, kRw = 160, kRh = 184;
+  const FaceModel m = make_default_face();
+  const float bg[3] = {0.2f, 0.2f, 0.25f};
+  auto shot = [&](Antialiasing a) {
+    OffscreenContext ctx(kW, kH, Antialiasing::kNone);
+    ctx.begin();
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);  // the rest of the window: green
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    FaceRenderer r(m, test::assets_dir() / "shaders");
+    WindowRegionTarget target(a);
+    FaceView view;
+    target.begin(kX, kY, kRw, kRh, view);
+    r.draw(view, bg);
+    target.end();
+    return ctx.finish();
+  };
+  RgbImage plain, msaa;
+  try {
+    plain = shot(Antialiasing::kNone);
+    msaa = shot(Antialiasing::kMultisample4);
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << e.what();
+  }
+  const auto dir = test::fresh_temp_dir("render-region");
+  write_png(dir / "straight.png", plain);
+  write_png(dir / "multisampled.png", msaa);
+  RecordProperty("pictures", dir.string());
+  const auto px = [](const RgbImage& im, int x, int y_up) {  // y from the bottom, as GL's
+    const size_t i = (static_cast<size_t>(im.height - 1 - y_up) * im.width + x) * 3;
+    return std::array<int, 3>{im.pixels[i], im.pixels[i + 1], im.pixels[i + 2]};
+  };
+  int outside_green = 0, outside = 0, inside_same = 0, inside = 0, skin = 0;
+  for (const RgbImage* im : {&plain, &msaa}) {
+    for (int y = 0; y < kH; y += 2) {
+      for (int x = 0; x < kW; x += 2) {
+        const bool in = x >= kX && x < kX + kRw && y >= kY && y < kY + kRh;
+        const auto p = px(*im, x, y);
+        if (!in) {
+          ++outside;
+          outside_green += p == std::array<int, 3>{0, 255, 0};
+        } else if (im == &msaa) {
+          ++inside;
+          const auto q = px(plain, x, y);
+          inside_same += std::abs(p[1] - q[1]) <= 2;
+          skin += p[0] > 120 && p[0] > p[1] && p[1] > p[2];
+        }
+      }
+    }
+  }
+  EXPECT_EQ(outside_green, outside) << "the face left its rectangle";
+  EXPECT_GT(static_cast<double>(inside_same) / inside, 0.9) << "the two ways agree inside";
+  EXPECT_GT(static_cast<double>(skin) / inside, 0.2) << "the face is in its rectangle";
+  // The corners of the rectangle are the face view's own background.
+  for (const RgbImage* im : {&plain, &msaa}) {
+    for (const auto& [x, y] : {std::pair{kX + 1, kY + 1}, std::pair{kX + kRw - 2, kY + kRh - 2}}) {
+      const auto p = px(*im, x, y);
+      EXPECT_NEAR(p[0], 51, 2);
+      EXPECT_NEAR(p[2], 64, 2);
+    }
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ struct OperatorPanel::Impl {
   detail::CameraViewState views[2];
   detail::CalibrationForm calibration;
   detail::DeviceForm devices;
+  ScreenRect face;
 };
 
 OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
@@ -26,6 +27,9 @@ ScreenRect OperatorPanel::view_rect(int c) const {
 }
 float OperatorPanel::view_scale(int c) const {
   return impl_->views[c].scale;
+}
+ScreenRect OperatorPanel::face_rect() const {
+  return impl_->face;
 }
 
 void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
@@ -88,7 +92,8 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
 
   ImGui::SetNextWindowPos({left_w + mid_w, 0});
   ImGui::SetNextWindowSize({right_w, size.y});
-  if (ImGui::Begin("Face", nullptr, fixed)) detail::draw_face(s, out);
+  impl_->face = {};
+  if (ImGui::Begin("Face", nullptr, fixed)) detail::draw_face(s, impl_->face, out);
   ImGui::End();
 }
 

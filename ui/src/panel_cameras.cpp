@@ -211,24 +211,20 @@ void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   }
 }
 
-void draw_face(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+void draw_face(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out) {
   float yaw = s.face_yaw, pitch = s.face_pitch, distance = s.face_distance;
-  if (s.face_texture) {
-    const float w = ImGui::GetContentRegionAvail().x;
-    const float h =
-        w * static_cast<float>(s.face_height) / static_cast<float>(std::max(1, s.face_width));
-    // The texture was rendered upside down for OpenGL: flip it with the UVs.
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(s.face_texture)), {w, h},
-                 {0, 1}, {1, 0});
-    if (ImGui::IsItemHovered()) {
-      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-        const ImVec2 d = ImGui::GetIO().MouseDelta;
-        yaw -= d.x * 0.4f;
-        pitch = std::clamp(pitch + d.y * 0.3f, -60.0f, 60.0f);
-      }
-      const float wheel = ImGui::GetIO().MouseWheel;
-      if (wheel != 0) distance = std::clamp(distance * (1 - 0.1f * wheel), 250.0f, 1500.0f);
+  const float w = ImGui::GetContentRegionAvail().x, h = w * s.face_aspect;
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("face", {w, h});  // the face is drawn here, under the panel
+  face = {at.x, at.y, w, h};
+  if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+      const ImVec2 d = ImGui::GetIO().MouseDelta;
+      yaw -= d.x * 0.4f;
+      pitch = std::clamp(pitch + d.y * 0.3f, -60.0f, 60.0f);
     }
+    const float wheel = ImGui::GetIO().MouseWheel;
+    if (wheel != 0) distance = std::clamp(distance * (1 - 0.1f * wheel), 250.0f, 1500.0f);
   }
   ImGui::SliderFloat("turn", &yaw, -180, 180, "%.0f deg");
   ImGui::SliderFloat("tilt", &pitch, -60, 60, "%.0f deg");

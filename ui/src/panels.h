@@ -43,6 +43,7 @@ void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
 void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], std::vector<PanelCommand>& out);
 void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out);
-void draw_face(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+// Leaves `face` for the application to draw the face in; drags orbit it.
+void draw_face(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out);
 
 }  // namespace speechface::ui::detail

@@ -20,6 +20,7 @@ struct FaceView {
   float distance_mm = 560;  // zoom
   int width = 1280;
   int height = 720;
+  int x = 0, y = 0;  // where it goes in the framebuffer: pixels from the bottom left
   glm::vec3 target{0, -20, 0};
 };
 
@@ -32,6 +33,7 @@ class FaceRenderer {
   FaceRenderer& operator=(const FaceRenderer&) = delete;
 
   void update(const std::vector<glm::vec3>& positions);
+  // Clears the view's rectangle (only) and draws the face into the bound framebuffer.
   void draw(const FaceView& view, const float background[3]);
 
  private:

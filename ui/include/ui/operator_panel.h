@@ -29,6 +29,8 @@ class OperatorPanel {
   // scale (screen pixels per image pixel): for tools and tests that click.
   ScreenRect view_rect(int c) const;
   float view_scale(int c) const;
+  // The rectangle left for the face last frame (screen pixels; empty when hidden).
+  ScreenRect face_rect() const;
 
  private:
   struct Impl;

@@ -114,8 +114,9 @@ struct PanelSnapshot {
   bool audio_out = false;
   std::string audio_out_status;
   // Face
-  unsigned face_texture = 0;  // an OpenGL texture with the rendered face
-  int face_width = 0, face_height = 0;
+  // The application draws the face into the rectangle the panel leaves for it
+  // (OperatorPanel::face_rect), under the panel.
+  float face_aspect = 1.15f;  // that rectangle's height / width
   float face_yaw = 0, face_pitch = 0, face_distance = 560;
   // Status line
   std::string message;
