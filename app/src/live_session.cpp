@@ -140,6 +140,18 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                            tracker_->place(c, static_cast<int>(m), px[m], slot.frames[c].image);
                        }
                      },
+                     [&](const ui::CaptureChessboardPair& p) {
+                       if (!slot.has_frame[0] || !slot.has_frame[1]) {
+                         std::lock_guard lock(mutex_);
+                         message_ = "a chessboard pair needs a picture from both cameras";
+                         return;
+                       }
+                       auto pair = std::make_shared<std::array<capture::Image, 2>>(
+                           std::array{slot.frames[0].image, slot.frames[1].image});
+                       post_job("saving a chessboard pair", [this, pair, p] {
+                         save_chessboard_pair(*pair, p.inner_cols, p.inner_rows);
+                       });
+                     },
                      [&](const ui::ClearMarkers&) { tracker_->clear(); },
                      [&](const ui::CaptureNeutral&) { tracker_->capture_neutral(); },
                      [&](const auto&) {}},
@@ -164,7 +176,6 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
       img_w_[c] = slot.frames[c].image.width;
       img_h_[c] = slot.frames[c].image.height;
       ++img_version_[c];
-      latest_[c] = slot.frames[c].image;
       observations_[c] = tracker_->observations(c);
     }
     measured_ = tracker_->lips();

@@ -119,7 +119,7 @@ class LiveSession {
   std::string calibration_summary_;
   std::deque<ui::PanelCommand> vision_commands_;
   std::vector<uint8_t> rgba_[2];     // newest pictures, RGBA
-  std::vector<uint8_t> ui_rgba_[2];  // the copy the panel reads
+  std::vector<uint8_t> ui_rgba_[2];  // the ones the panel reads until snapshot() swaps them
   uint64_t ui_version_[2] = {0, 0};  // the picture ui_rgba_ holds
   int img_w_[2] = {0, 0}, img_h_[2] = {0, 0};
   uint64_t img_version_[2] = {0, 0};
@@ -129,7 +129,6 @@ class LiveSession {
   std::optional<vision::LipParameters> measured_;
   int next_marker_ = 0, next_camera_ = 0;  // the tracker's, for the panel
   bool markers_ready_ = false, neutral_captured_ = false;
-  capture::Image latest_[2];  // for chessboard capture and init files
   // audio / lip-sync
   std::shared_ptr<const audio::Predictor> paper_model_, causal_model_;
   bool live_ = false, causal_ = false, reset_stream_ = true;

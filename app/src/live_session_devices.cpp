@@ -102,7 +102,6 @@ void LiveSession::close_capture() {
       ++img_version_[c];
       observations_[c].clear();
       truth_[c].clear();
-      latest_[c] = {};
     }
     measured_.reset();
   }

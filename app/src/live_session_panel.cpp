@@ -68,8 +68,8 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   for (const auto& m : markers_.markers()) s.marker_names.push_back(m.fdp + " " + m.prompt);
   for (int c = 0; c < 2; ++c) {
     ui::CameraImage& v = s.views[c];
-    if (ui_version_[c] != img_version_[c]) {  // copy a new picture only
-      ui_rgba_[c] = rgba_[c];
+    if (ui_version_[c] != img_version_[c]) {  // a new picture: the two buffers change places
+      std::swap(ui_rgba_[c], rgba_[c]);
       ui_version_[c] = img_version_[c];
     }
     v.width = img_w_[c];
@@ -217,19 +217,13 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             schedule_position_ =
                 std::clamp(schedule_position_ + c.delta, 0, static_cast<int>(schedule_.size()) - 1);
           },
-          [&](const ui::CaptureChessboardPair& c) {
-            std::shared_ptr<std::array<capture::Image, 2>> pair;
-            {
-              std::lock_guard lock(mutex_);
-              if (latest_[0].empty() || latest_[1].empty()) {
-                message_ = "a chessboard pair needs a picture from both cameras";
-                return;
-              }
-              pair = std::make_shared<std::array<capture::Image, 2>>(
-                  std::array<capture::Image, 2>{latest_[0], latest_[1]});
+          [&](const ui::CaptureChessboardPair& c) {  // the vision worker takes the pair
+            std::lock_guard lock(mutex_);
+            if (!capture_) {
+              message_ = "a chessboard pair needs a picture from both cameras";
+              return;
             }
-            post_job("saving a chessboard pair",
-                     [this, pair, c] { save_chessboard_pair(*pair, c.inner_cols, c.inner_rows); });
+            vision_commands_.push_back(c);
           },
           [&](const ui::RunCalibration& c) {
             post_job("calibrating", [this, c] { calibrate(c); });
