@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "bench_ratio.h"
@@ -21,7 +22,6 @@ namespace {
 constexpr int kFrames = 600;  // 10 s at 60 fps
 
 void BM_Panel_SimulatedRig_Live(benchmark::State& state) {
-  if (!display_available()) return state.SkipWithError("no display: run under xvfb-run");
   const bool causal = state.range(0) != 0;
   const auto dir = std::filesystem::temp_directory_path() / "speechface-bench-panel";
   nlohmann::json s;
@@ -32,7 +32,11 @@ void BM_Panel_SimulatedRig_Live(benchmark::State& state) {
     o.frames = kFrames;
     o.wait_for_model = true;
     o.state_file = (dir / "state.json").string();
-    run_panel(o);
+    try {
+      run_panel(o);
+    } catch (const std::exception& e) {  // no display, no OpenGL 3.3: what GLFW said
+      return state.SkipWithError(e.what());
+    }
     // Per frame: the panel's own frame rate over its last second (the run's
     // wall time would include starting the devices and the model).
     s = nlohmann::json::parse(std::ifstream(o.state_file));
@@ -58,8 +62,13 @@ BENCHMARK(BM_Panel_SimulatedRig_Live)
     ->Unit(benchmark::kMillisecond);
 
 void BM_Baseline_EmptyImGuiFrame(benchmark::State& state) {
-  if (!display_available()) return state.SkipWithError("no display: run under xvfb-run");
-  PanelWindow window(1600, 900, "speechface baseline");
+  std::unique_ptr<PanelWindow> opened;
+  try {
+    opened = std::make_unique<PanelWindow>(1600, 900, "speechface baseline");
+  } catch (const std::exception& e) {
+    return state.SkipWithError(e.what());
+  }
+  PanelWindow& window = *opened;
   int frames = 0;
   auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
