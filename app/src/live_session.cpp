@@ -93,6 +93,7 @@ void LiveSession::post_job(const std::string& name, std::function<void()> job) {
 
 void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
   capture::AvSlot slot = capture->slot_prototype();
+  std::vector<uint8_t> converted[2];  // the next pictures, RGBA, before they go to rgba_
   int64_t last = -1;
   while (workers_running_) {
     if (!capture->ring().read_latest(slot) || slot.index == last) {
@@ -168,11 +169,13 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
             c, simulated_state(*devices_.speaker, t, devices_.sim_head_motion));
       }
     }
+    for (int c = 0; c < 2; ++c)  // outside the lock: the panel thread waits for none of it
+      if (slot.has_frame[c]) to_rgba(slot.frames[c].image, converted[c]);
     std::lock_guard lock(mutex_);
     for (int c = 0; c < 2; ++c) {
       if (!slot.has_frame[c]) continue;
       truth_[c] = std::move(truth[c]);
-      to_rgba(slot.frames[c].image, rgba_[c]);
+      std::swap(rgba_[c], converted[c]);
       img_w_[c] = slot.frames[c].image.width;
       img_h_[c] = slot.frames[c].image.height;
       ++img_version_[c];

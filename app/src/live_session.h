@@ -118,7 +118,7 @@ class LiveSession {
   std::optional<vision::StereoCalibration> pending_calibration_;  // for the vision worker to take
   std::string calibration_summary_;
   std::deque<ui::PanelCommand> vision_commands_;
-  std::vector<uint8_t> rgba_[2];     // newest pictures, RGBA
+  std::vector<uint8_t> rgba_[2];     // newest pictures, RGBA (the vision worker swaps them in)
   std::vector<uint8_t> ui_rgba_[2];  // the ones the panel reads until snapshot() swaps them
   uint64_t ui_version_[2] = {0, 0};  // the picture ui_rgba_ holds
   int img_w_[2] = {0, 0}, img_h_[2] = {0, 0};

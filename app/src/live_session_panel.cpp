@@ -64,8 +64,9 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   s.found_microphones.clear();
   for (const auto& d : found_.microphones) s.found_microphones.push_back({d.spec, d.description});
   s.scanning_devices = scanning_;
-  s.marker_names.clear();
-  for (const auto& m : markers_.markers()) s.marker_names.push_back(m.fdp + " " + m.prompt);
+  if (s.marker_names.empty()) {  // the same every frame
+    for (const auto& m : markers_.markers()) s.marker_names.push_back(m.fdp + " " + m.prompt);
+  }
   for (int c = 0; c < 2; ++c) {
     ui::CameraImage& v = s.views[c];
     if (ui_version_[c] != img_version_[c]) {  // a new picture: the two buffers change places
