@@ -66,10 +66,15 @@ LiveSession::LiveSession(const LiveOptions& options)
   }
   speaker_ = options_.speaker;
   open_capture({options_.cameras, options_.microphone, options_.frame_rate});
-  message_ = devices_.rig ? "The simulated rig: two virtual cameras and the simulated speaker."
-                          : "Devices started.";
-  refresh_takes();
-  playback_thread_ = std::thread([this] { playback_loop(); });
+  try {
+    message_ = devices_.rig ? "The simulated rig: two virtual cameras and the simulated speaker."
+                            : "Devices started.";
+    refresh_takes();
+    playback_thread_ = std::thread([this] { playback_loop(); });
+  } catch (...) {  // the workers run already: they stop before the members go
+    close_capture();
+    throw;
+  }
   handle(ui::RescanDevices{});  // first: a second or two, where the demo model takes longer
   if (devices_.rig) post_job("building the demo model", [this] { make_demo_model(); });
 }

@@ -274,11 +274,11 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           [&](const ui::UseDevices& c) {
             ui::UseDevices want = c;
             std::erase(want.cameras, std::string());
-            if (!may_change_devices(want.cameras.empty() ? "choose at least one camera"
-                                    : want.frame_rate >= 1 && want.frame_rate <= 240
-                                        ? ""
-                                        : "the frame rate must be 1 to 240 fps"))
-              return;
+            std::string why_not;
+            if (want.cameras.empty()) why_not = "choose at least one camera";
+            if (!(want.frame_rate >= 1 && want.frame_rate <= 240))
+              why_not = "the frame rate must be 1 to 240 fps";
+            if (!may_change_devices(why_not)) return;
             device_jobs_.post("switching devices", [this, want] { use_devices(want); });
           },
           [&](const ui::SetDevicesRunning& c) {
