@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <iterator>
+#include <string>
 
 #include "panels.h"
 
