@@ -261,8 +261,7 @@ void LiveSession::playback_loop() {
     {
       std::lock_guard lock(mutex_);
       want = audio_out_;
-      const auto& m = causal_ ? causal_model_ : paper_model_;
-      if (m) delay_samples = audio::StreamingLipSync(m).latency_samples();
+      delay_samples = causal_ ? causal_lookahead_samples_ : paper_lookahead_samples_;
     }
     if (!want) {
       out.reset();
@@ -316,8 +315,15 @@ bool LiveSession::wait_for_model(double timeout_s) {
 void LiveSession::set_models(std::shared_ptr<const audio::Predictor> paper,
                              std::shared_ptr<const audio::Predictor> causal,
                              const std::string& summary) {
+  // How far each model looks ahead: once here, not each frame (it builds a feature extractor).
+  const auto lookahead = [](const std::shared_ptr<const audio::Predictor>& m) {
+    return m ? audio::StreamingLipSync(m).latency_samples() : int64_t{0};
+  };
+  const int64_t paper_lookahead = lookahead(paper), causal_lookahead = lookahead(causal);
   {
     std::lock_guard lock(mutex_);
+    paper_lookahead_samples_ = paper_lookahead;
+    causal_lookahead_samples_ = causal_lookahead;
     paper_model_ = std::move(paper);
     causal_model_ = std::move(causal);
     model_summary_ = summary;

@@ -131,6 +131,7 @@ class LiveSession {
   bool markers_ready_ = false, neutral_captured_ = false;
   // audio / lip-sync
   std::shared_ptr<const audio::Predictor> paper_model_, causal_model_;
+  int64_t paper_lookahead_samples_ = 0, causal_lookahead_samples_ = 0;  // theirs (0: none)
   bool live_ = false, causal_ = false, reset_stream_ = true;
   std::vector<float> history_[4];
   std::array<double, 4> lips_{};

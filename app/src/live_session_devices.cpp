@@ -92,8 +92,7 @@ void LiveSession::close_capture() {
   std::shared_ptr<CaptureSession> old;
   {
     std::lock_guard lock(mutex_);
-    old = std::move(capture_);
-    capture_.reset();
+    old = std::move(capture_);  // capture_ is null from here
     devices_.sim_chessboard.reset();
     // Nothing of these devices stays on show: pictures, markers, lips.
     for (int c = 0; c < 2; ++c) {

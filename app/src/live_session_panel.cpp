@@ -139,8 +139,9 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     s.latency_ms = l[l.size() / 2];
     s.latency_p95_ms = l[std::min(l.size() - 1, l.size() * 95 / 100)];
   }
-  const auto& m = causal_ ? causal_model_ : paper_model_;
-  s.lookahead_ms = m ? 1000.0 * audio::StreamingLipSync(m).latency_samples() / 16000.0 : 0;
+  s.lookahead_ms =
+      1000.0 * static_cast<double>(causal_ ? causal_lookahead_samples_ : paper_lookahead_samples_) /
+      16000.0;
   s.audio_out = audio_out_;
   s.audio_out_status = audio_out_status_;
   s.message = message_;
