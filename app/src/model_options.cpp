@@ -18,6 +18,11 @@ void ModelOptions::add_to(CLI::App& c) {
       ->capture_default_str();
   c.add_flag("--causal", causal,
              "Look only back: taps k-2n .. k (for live use without look-ahead)");
+  c.add_option("--f0-window", f0_window,
+               "Where the F0 window sits: trailing (the 50 ms that end with the block, no "
+               "look-ahead) or centred on the block (17 ms of look-ahead)")
+      ->check(CLI::IsMember({"trailing", "centred"}))
+      ->capture_default_str();
   c.add_option("--k", k, "Neighbours averaged (§3.3: 1)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -40,6 +45,14 @@ audio::ModelSettings ModelOptions::settings() const {
   s.context.context = context;
   s.context.step = context == 0 ? 1 : step;
   if (causal) s = audio::causal_settings(s);
+  if (f0_window == "centred") {
+    if (causal) {
+      throw CLI::ValidationError("--f0-window",
+                                 "a --causal model's F0 window ends with the block: "
+                                 "leave out --f0-window centred");
+    }
+    s.features.pitch_window = audio::PitchWindow::kCentred;
+  }
   s.k = k;
   s.smooth_ms = smooth_ms;
   s.index.kind = audio::parse_index_kind(index);

@@ -20,8 +20,8 @@ std::string ModelSettings::describe() const {
   std::ostringstream s;
   s << to_string(features.kind) << ", context " << context.context << " step " << context.step
     << (context.causal ? " causal" : "")
-    << (features.pitch_window == PitchWindow::kTrailing ? ", trailing F0 window" : "") << ", k "
-    << k << ", smooth " << smooth_ms << " ms";
+    << (features.pitch_window == PitchWindow::kCentred ? ", centred F0 window" : "") << ", k " << k
+    << ", smooth " << smooth_ms << " ms";
   return s.str();
 }
 

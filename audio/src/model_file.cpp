@@ -148,7 +148,8 @@ ModelSettings get_settings(Reader& r, uint32_t version) {
   f.pitch.silence_dbfs = r.get<double>();
   f.pitch.subharmonic_ratio = r.get<double>();
   // Version 1 files predate the trailing window: theirs is centred.
-  if (version >= 2) f.pitch_window = static_cast<PitchWindow>(r.get<uint8_t>());
+  f.pitch_window =
+      version >= 2 ? static_cast<PitchWindow>(r.get<uint8_t>()) : PitchWindow::kCentred;
   f.pitch.sample_rate_hz = f.sample_rate_hz;
   s.context.context = r.get<int32_t>();
   s.context.step = r.get<int32_t>();

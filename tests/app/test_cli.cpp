@@ -46,6 +46,9 @@ TEST(Cli, BadArgumentsFailWithAMessage) {
   r = run_command(sf() + " train /tmp --out /tmp/m.model --context 5 --step 2");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.out.find("must divide --context"), std::string::npos) << r.out;
+  r = run_command(sf() + " train /tmp --out /tmp/m.model --causal --f0-window centred");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("leave out --f0-window centred"), std::string::npos) << r.out;
   r = run_command(sf() + " features x.wav --kind mfcc --out y.csv");
   EXPECT_NE(r.exit_code, 0);
   const auto dir = test::fresh_temp_dir("cli-badmodel");
@@ -67,6 +70,11 @@ TEST(Cli, OfflinePipelineEndToEnd) {
   auto r = run_command(sf() + " train " + corpus + " --out " + (dir / "m.model").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("index exact"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("F0 window"), std::string::npos) << r.out;  // the default: trailing
+  r = run_command(sf() + " train " + corpus + " --f0-window centred --out " +
+                  (dir / "centred.model").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("centred F0 window"), std::string::npos) << r.out;
 
   r = run_command(sf() + " evaluate " + corpus + " --json " + (dir / "e.json").string() +
                   " --plot " + (dir / "fig.png").string() + " --compare");

@@ -172,12 +172,13 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   }
   EXPECT_TRUE(s["measured_valid"].get<bool>());
   // Live lip-sync on the demo model: predictions flow, and the face shows them
-  // after the look-ahead of the paper's delay line (5 frames = 83 ms) and more.
+  // after the look-ahead of the paper's delay line (5 frames = 83 ms) and of
+  // the centred mean filter (1 frame).
   EXPECT_TRUE(s["live"].get<bool>());
   EXPECT_FALSE(s["causal"].get<bool>());
   EXPECT_GT(s["predictions"].get<int>(), 100);
   const double lookahead = s["lookahead_ms"].get<double>();
-  EXPECT_NEAR(lookahead, 1000.0 * (5.0 / 60 + 1.0 / 60 + 1.0 / 60), 5.0);
+  EXPECT_NEAR(lookahead, 1000.0 * (5.0 / 60 + 1.0 / 60), 1.0);
   EXPECT_GT(s["latency_ms"].get<double>(), lookahead);
   EXPECT_LT(s["latency_ms"].get<double>(), lookahead + 250);
 }

@@ -139,12 +139,13 @@ TEST(Features, OutsideTheSignalCountsAsZero) {
   for (size_t c = 0; c < fx.dims(); ++c) EXPECT_FLOAT_EQ(out[c], whole.values.at(3, c)) << c;
 }
 
-// A causal model's features end with their block: what comes after a block
-// changes nothing in it, and the extractor says it needs no look-ahead.
+// By default a block's features end with the block: what comes after it
+// changes nothing in it, and the extractor says it needs no look-ahead. The
+// centred F0 window (an option) sees the future.
 TEST(Features, TheTrailingPitchWindowNeedsNothingAfterTheBlock) {
-  FeatureOptions causal;
-  causal.pitch_window = PitchWindow::kTrailing;
-  FeatureExtractor trailing(causal), centred{FeatureOptions{}};
+  FeatureOptions centred_options;
+  centred_options.pitch_window = PitchWindow::kCentred;
+  FeatureExtractor trailing{FeatureOptions{}}, centred(centred_options);
   EXPECT_EQ(trailing.lookahead_samples(), 0);
   EXPECT_EQ(centred.lookahead_samples(), 400 - 133);  // half the 50 ms window past the centre
   auto x = tone(180.0, 3200);

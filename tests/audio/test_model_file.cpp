@@ -81,7 +81,9 @@ TEST(ModelFile, TheTrailingPitchWindowIsKept) {
 // the file of format 2 without that byte. It loads, centred.
 TEST(ModelFile, FormatOneFilesStillLoad) {
   const auto dir = test::fresh_temp_dir("model-v1");
-  save_model(small_model(), dir / "v2.model");
+  Model centred = small_model();
+  centred.settings.features.pitch_window = PitchWindow::kCentred;
+  save_model(centred, dir / "v2.model");
   const std::string v2 = slurp(dir / "v2.model");
   constexpr size_t kHeader = 8 + 4 + 8;  // magic, version, body size
   // The byte after kind, rate, blocks, pre-emphasis, bands, order, FFT and the

@@ -11,8 +11,29 @@
 namespace speechface::audio {
 namespace {
 
-std::shared_ptr<const Predictor> model_of(const std::filesystem::path& dir, bool causal) {
-  const ModelSettings s = causal ? causal_settings(ModelSettings{}) : ModelSettings{};
+enum class Mode { kPaper, kPaperCentredF0, kCausal };
+
+ModelSettings settings_of(Mode mode) {
+  ModelSettings s;
+  if (mode == Mode::kCausal) s = causal_settings(s);
+  if (mode == Mode::kPaperCentredF0) s.features.pitch_window = PitchWindow::kCentred;
+  return s;
+}
+
+std::string mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kPaper:
+      return "Paper";
+    case Mode::kPaperCentredF0:
+      return "PaperCentredF0";
+    case Mode::kCausal:
+      return "Causal";
+  }
+  return "?";
+}
+
+std::shared_ptr<const Predictor> model_of(const std::filesystem::path& dir, Mode mode) {
+  const ModelSettings s = settings_of(mode);
   const auto takes = load_corpus(open_corpus(dir), s.features);
   std::vector<TrainingTake> train;
   for (const auto& t : takes) train.push_back({t.features, t.targets});
@@ -20,15 +41,15 @@ std::shared_ptr<const Predictor> model_of(const std::filesystem::path& dir, bool
       train_model(train, s, takes[0].feature_names, takes[0].param_names));
 }
 
-class StreamingLipSyncModes : public ::testing::TestWithParam<bool> {};
+class StreamingLipSyncModes : public ::testing::TestWithParam<Mode> {};
 
 TEST_P(StreamingLipSyncModes, EqualsTheOfflinePredictionBlockForBlock) {
-  const bool causal = GetParam();
-  const auto dir = test::fresh_temp_dir(causal ? "stream-causal-eq" : "stream");
+  const Mode mode = GetParam();
+  const auto dir = test::fresh_temp_dir("stream-" + std::to_string(static_cast<int>(mode)));
   test::SyntheticCorpusOptions o;
   o.lead_s = 5.0 / 60;
   test::write_synthetic_corpus(dir, o);
-  const auto predictor = model_of(dir, causal);
+  const auto predictor = model_of(dir, mode);
   const Waveform w = read_speech(dir / "s2_r3.wav");
   FeatureExtractor fx(predictor->model().settings.features);
   const Matrix offline = predictor->predict(fx.compute(w.samples).values);
@@ -53,17 +74,19 @@ TEST_P(StreamingLipSyncModes, EqualsTheOfflinePredictionBlockForBlock) {
       EXPECT_NEAR(out[k].params[c], offline.at(k, c), 1e-3) << "block " << k << " param " << c;
     }
   }
-  // Latency: the pitch window's look-ahead (400 − 133 samples), 5 blocks of
-  // delay line and 1 of smoothing; a causal model waits for nothing.
-  EXPECT_EQ(live.latency_samples(), causal ? 0 : 267 + 6 * 266);
+  // Latency: 5 blocks of delay line and 1 of smoothing, and a centred pitch
+  // window's look-ahead (400 − 133 samples); a causal model waits for nothing.
+  const int64_t expected[] = {6 * 266, 267 + 6 * 266, 0};
+  EXPECT_EQ(live.latency_samples(), expected[static_cast<int>(mode)]);
 }
-INSTANTIATE_TEST_SUITE_P(PaperAndCausal, StreamingLipSyncModes, ::testing::Bool(),
-                         [](const auto& p) { return p.param ? "Causal" : "Paper"; });
+INSTANTIATE_TEST_SUITE_P(PaperAndCausal, StreamingLipSyncModes,
+                         ::testing::Values(Mode::kPaper, Mode::kPaperCentredF0, Mode::kCausal),
+                         [](const auto& p) { return mode_name(p.param); });
 
 TEST(StreamingLipSync, CausalModeNeedsNoDelayLineLookAhead) {
   const auto dir = test::fresh_temp_dir("stream-causal");
   test::write_synthetic_corpus(dir, {});
-  StreamingLipSync live(model_of(dir, true));
+  StreamingLipSync live(model_of(dir, Mode::kCausal));
   EXPECT_EQ(live.latency_samples(), 0);  // the pitch window ends with the block
   std::vector<int16_t> pcm(16000, 0);
   std::vector<LivePrediction> out;

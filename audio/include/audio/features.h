@@ -6,9 +6,11 @@
 // Per block: pre-emphasis 1 − 0.97 z⁻¹ (continuing from the sample before the
 // block), Hamming window over the block's own length, zero-padded 512-point
 // power spectrum → Bark filterbank (bark_filterbank.h), or autocorrelation →
-// Levinson–Durbin (lpc.h). F0 comes from the 50 ms narrow-band window centred
-// on the block (pitch.h), or for a causal model the 50 ms that end with the
-// block, so that a block's features need nothing after it. Energy is 10·log10
+// Levinson–Durbin (lpc.h). F0 comes from the 50 ms narrow-band window that
+// ends with the block (pitch.h), so that a block's features need nothing after
+// it; the window centred on the block is an option (on the demo corpus it
+// scored the same, ρ 0.9757 against 0.9754, and it adds 17 ms of live
+// look-ahead to every model). Energy is 10·log10
 // of the mean square of the raw block, in dBFS. A block is a function of the
 // signal alone (samples outside the signal count as zero), so streaming and
 // whole-file analysis agree exactly. One extractor per thread.
@@ -33,8 +35,8 @@ std::string_view to_string(FeatureKind kind);
 // "pcbf" or "lpc"; throws naming the accepted values otherwise.
 FeatureKind parse_feature_kind(std::string_view text);
 
-// Where the F0 window sits: centred on the block (the paper's analysis; 17 ms
-// of look-ahead at 60 blocks/s), or ending with it (no look-ahead).
+// Where the F0 window sits: ending with the block (no look-ahead, the default),
+// or centred on it (17 ms of look-ahead at 60 blocks/s; §3.1 does not say).
 enum class PitchWindow : int { kCentred = 0, kTrailing = 1 };
 
 struct FeatureOptions {
@@ -46,7 +48,7 @@ struct FeatureOptions {
   int lpc_order = 16;          // see lpc.h
   int fft_size = 512;
   PitchOptions pitch;  // F0 and voicing, see pitch.h
-  PitchWindow pitch_window = PitchWindow::kCentred;
+  PitchWindow pitch_window = PitchWindow::kTrailing;
   void check() const;
   size_t dims() const;
   std::vector<std::string> names() const;

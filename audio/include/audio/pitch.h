@@ -2,8 +2,8 @@
 //
 // The paper uses "a narrow band analysis to identify tonal components" to decide
 // whether a frame is periodic, aperiodic or mixed and to derive F0. We analyse a
-// window three blocks long (50 ms, longer than the 1/60 s block and centred on
-// it, so harmonics down to 60 Hz are resolved): its narrow-band power spectrum
+// window three blocks long (50 ms, longer than the 1/60 s block, so harmonics
+// down to 60 Hz are resolved; features.h says where it sits): its narrow-band power spectrum
 // is turned into the autocorrelation (Wiener–Khinchin) and corrected for the
 // window's own autocorrelation, as in Boersma (1993, "Accurate short-term
 // analysis of the fundamental frequency and the harmonics-to-noise ratio"):
@@ -31,7 +31,7 @@ const char* to_string(Voicing v);
 
 struct PitchOptions {
   int sample_rate_hz = 16000;        // §3.1
-  double window_s = 3.0 / 60.0;      // three blocks, centred on the block
+  double window_s = 3.0 / 60.0;      // three blocks (features.h places them)
   double min_f0_hz = 60.0;           // covers low male voices
   double max_f0_hz = 500.0;          // covers high female and child voices
   double periodic_threshold = 0.70;  // strength for "periodic"
@@ -57,7 +57,7 @@ class PitchTracker {
 
   const PitchOptions& options() const { return options_; }
   size_t window_samples() const { return window_.size(); }
-  // `samples` holds window_samples() values centred on the analysed instant.
+  // `samples` holds the window_samples() values analysed.
   PitchEstimate analyse(const float* samples);
 
  private:

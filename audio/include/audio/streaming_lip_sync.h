@@ -4,9 +4,10 @@
 // smoothing, one 1/60 s block at a time.
 //
 // A block's prediction comes out once everything it needs has arrived: the
-// pitch window's look-ahead (half the 50 ms window past the block's centre),
-// the delay line's future taps (the paper's model: 5 blocks, 83 ms, §3.3; a
-// causal model: none), and for the centred 50 ms mean filter one block more.
+// delay line's future taps (the paper's model: 5 blocks, 83 ms, §3.3; a causal
+// model: none), for the centred 50 ms mean filter one block more (the paper's
+// mode: 100 ms in all), and for a centred pitch window half the 50 ms window
+// past the block's centre.
 // In causal mode the mean filter looks back instead (the last 3 blocks).
 // Not thread-safe: the audio worker's.
 #pragma once
