@@ -64,8 +64,12 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
     for (const auto& mk : s.views[c].truth) t.push_back({{"x", mk.x}, {"y", mk.y}});
     j["truth"].push_back(t);
   }
-  const ui::ScreenRect f = panel.face_rect();
-  j["face"] = {{"x", f.x}, {"y", f.y}, {"w", f.w}, {"h", f.h}};
+  const auto rect = [](const ui::ScreenRect& r) {
+    return nlohmann::json{{"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}};
+  };
+  j["face"] = rect(panel.face_rect());
+  j["controls"] = nlohmann::json::object();
+  for (const auto& [name, r] : panel.controls()) j["controls"][name] = rect(r);
   j["next_marker"] = s.next_marker;
   j["next_camera"] = s.next_camera;
   j["markers_ready"] = s.markers_ready;

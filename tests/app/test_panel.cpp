@@ -92,6 +92,40 @@ std::pair<int, int> screen_of(const json& s, int c, double x, double y) {
           static_cast<int>(std::lround(v["y"].get<double>() + y * scale))};
 }
 
+// Clicks the centre of the control the panel drew as `name` (its "controls"
+// map), once it is there and has stayed in place for two state files (a list
+// that has just opened is laid out again in its second frame).
+void click_control(const std::filesystem::path& state, const std::string& win,
+                   const std::string& name) {
+  json last;
+  int64_t last_frame = -1;
+  const json s = wait_for_state(
+      state,
+      [&](const json& j) {
+        if (!j["controls"].contains(name)) return false;
+        const auto frame = j["frames"].get<int64_t>();
+        if (frame == last_frame) return false;  // the same file again
+        const bool settled = last == j["controls"][name];
+        last = j["controls"][name];
+        last_frame = frame;
+        return settled;
+      },
+      10s);
+  ASSERT_TRUE(s["controls"].contains(name)) << "the panel shows no control \"" << name << "\"";
+  const json& r = s["controls"][name];
+  const int x = static_cast<int>(r["x"].get<double>() + r["w"].get<double>() / 2);
+  const int y = static_cast<int>(r["y"].get<double>() + r["h"].get<double>() / 2);
+  xdotool("mousemove --window " + win + " " + std::to_string(x) + " " + std::to_string(y) +
+          " sleep 0.2 click 1");
+}
+
+bool both_cameras_near(const json& j, double fps) {
+  if (j["cameras"].size() != 2) return false;
+  for (const json& c : j["cameras"])
+    if (!c["running"].get<bool>() || std::abs(c["fps"].get<double>() - fps) > 2.0) return false;
+  return true;
+}
+
 double distance_to_truth(const json& s, int c, int m) {
   const json& mk = s["markers"][c][m];
   const json& t = s["truth"][c][m];
@@ -263,6 +297,62 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
   EXPECT_LT(distance_to_truth(s, 0, 6), 1.0);
   EXPECT_EQ(s["next_marker"], 6);  // the right view's nose tip is next
   EXPECT_EQ(s["next_camera"], 1);
+  panel.kill(SIGTERM);
+  EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
+}
+
+// The Devices tab as the operator uses it: pick 30 fps from the frame-rate
+// list, press "Use these devices", then stop and start the devices.
+TEST(Panel, DevicesTabSwitchesTheFrameRateAndStopsAndStartsTheDevices) {
+  REQUIRE_DISPLAY();
+  if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (./run.sh installs it)";
+  ASSERT_TRUE(screen_fits_panel())
+      << "the X screen is smaller than the panel's 1600x900 window: run the tests with "
+         "./run.sh test (Xvfb at 1920x1080)";
+  const auto dir = test::fresh_temp_dir("panel-devices");
+  const auto state = dir / "state.json";
+  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--state", state.string(),
+                            "--session", (dir / "session").string()},
+                           (dir / "panel.log").string());
+  json s = wait_for_state(
+      state, [](const json& j) { return both_cameras_near(j, 60); }, 60s);
+  ASSERT_TRUE(both_cameras_near(s, 60)) << s["cameras"].dump() << "; see " << (dir / "panel.log");
+  ASSERT_EQ(s["devices"]["frame_rate"], 60.0);
+  const std::string win = panel_window();
+  ASSERT_FALSE(win.empty()) << "no panel window";
+  click_control(state, win, "tab:Devices");
+  click_control(state, win, "frame rate");
+  click_control(state, win, "frame rate/30 fps");
+  // Choosing a rate changes nothing until the operator says so.
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(read_state(state)["devices"]["frame_rate"], 60.0);
+  click_control(state, win, "Use these devices");
+  s = wait_for_state(
+      state,
+      [](const json& j) {
+        return j["devices"]["frame_rate"] == 30.0 && !j["devices"]["changing"].get<bool>() &&
+               both_cameras_near(j, 30);
+      },
+      60s);
+  EXPECT_EQ(s["devices"]["frame_rate"], 30.0) << s["message"];
+  EXPECT_TRUE(both_cameras_near(s, 30)) << s["cameras"].dump();
+  EXPECT_TRUE(s["devices"]["running"].get<bool>());
+
+  click_control(state, win, "Stop devices");
+  s = wait_for_state(
+      state,
+      [](const json& j) {
+        return !j["devices"]["running"].get<bool>() && !j["devices"]["changing"].get<bool>();
+      },
+      30s);
+  EXPECT_FALSE(s["devices"]["running"].get<bool>()) << s["message"];
+  click_control(state, win, "Start devices");
+  s = wait_for_state(
+      state,
+      [](const json& j) { return j["devices"]["running"].get<bool>() && both_cameras_near(j, 30); },
+      60s);
+  EXPECT_TRUE(s["devices"]["running"].get<bool>()) << s["message"];
+  EXPECT_TRUE(both_cameras_near(s, 30)) << s["cameras"].dump();  // the rate chosen stays
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
 }

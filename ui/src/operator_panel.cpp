@@ -12,6 +12,7 @@ struct OperatorPanel::Impl {
   detail::CalibrationForm calibration;
   detail::DeviceForm devices;
   ScreenRect face;
+  detail::Controls controls;
 };
 
 OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
@@ -31,6 +32,16 @@ float OperatorPanel::view_scale(int c) const {
 ScreenRect OperatorPanel::face_rect() const {
   return impl_->face;
 }
+const std::map<std::string, ScreenRect>& OperatorPanel::controls() const {
+  return impl_->controls;
+}
+
+namespace detail {
+void mark_control(Controls& controls, const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  controls[name] = {a.x, a.y, b.x - a.x, b.y - a.y};
+}
+}  // namespace detail
 
 void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   // R starts and stops a take (when no text field has the keyboard). ImGui 1.86
@@ -42,6 +53,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
       out.push_back(StartRecording{});  // waits for a job that is running, once
     }
   }
+  impl_->controls.clear();
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   const float left_w = 430, right_w = std::max(340.0f, size.x * 0.27f);
   const float mid_w = size.x - left_w - right_w;
@@ -59,19 +71,25 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
     ImGui::Text("%s", s.message.c_str());
     ImGui::Separator();
     if (ImGui::BeginTabBar("tabs")) {
-      if (ImGui::BeginTabItem("Devices")) {
-        detail::draw_devices(s, impl_->devices, out);
+      // Each tab's button is marked, whether its page is the one open or not.
+      const auto tab = [&](const char* name) {
+        const bool open = ImGui::BeginTabItem(name);
+        detail::mark_control(impl_->controls, std::string("tab:") + name);
+        return open;
+      };
+      if (tab("Devices")) {
+        detail::draw_devices(s, impl_->devices, impl_->controls, out);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Recording")) {
+      if (tab("Recording")) {
         detail::draw_recording(s, out);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Calibration")) {
+      if (tab("Calibration")) {
         detail::draw_calibration(s, impl_->calibration, out);
         ImGui::EndTabItem();
       }
-      if (ImGui::BeginTabItem("Model")) {
+      if (tab("Model")) {
         detail::draw_model(s, out);
         ImGui::EndTabItem();
       }

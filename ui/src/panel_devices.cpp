@@ -109,7 +109,8 @@ void spec_field(const char* label, char* buf, size_t size,
 }
 
 // Two cameras, a microphone and the frame rate; start and stop.
-void device_choice(const PanelSnapshot& s, DeviceForm& form, std::vector<PanelCommand>& out) {
+void device_choice(const PanelSnapshot& s, DeviceForm& form, Controls& controls,
+                   std::vector<PanelCommand>& out) {
   // Refilled from the devices in use whenever they change (a switch, or at start).
   if (form.filled_from_cameras != s.camera_specs ||
       form.filled_from_microphone != s.microphone_spec || form.filled_from_rate != s.frame_rate) {
@@ -133,23 +134,31 @@ void device_choice(const PanelSnapshot& s, DeviceForm& form, std::vector<PanelCo
   std::snprintf(preview, sizeof preview, "%g fps%s", form.frame_rate,
                 form.frame_rate == 60 ? " (the paper's)" : "");
   ImGui::SetNextItemWidth(210);
-  if (ImGui::BeginCombo("frame rate", preview)) {
+  const bool rates_open = ImGui::BeginCombo("frame rate", preview);
+  mark_control(controls, "frame rate");
+  if (rates_open) {
     for (const double r : kRates) {
       char item[32];
-      std::snprintf(item, sizeof item, "%g fps%s", r, r == 60 ? " (the paper's)" : "");
+      std::snprintf(item, sizeof item, "%g fps", r);
+      const std::string name = std::string("frame rate/") + item;
+      if (r == 60) std::snprintf(item, sizeof item, "%g fps (the paper's)", r);
       if (ImGui::Selectable(item, r == form.frame_rate)) form.frame_rate = r;
+      mark_control(controls, name);
     }
     ImGui::EndCombo();
   }
-  if (ImGui::Button("Use these devices")) {
+  const bool use = ImGui::Button("Use these devices");
+  mark_control(controls, "Use these devices");
+  if (use) {
     UseDevices want{{}, form.microphone, form.frame_rate};
     for (const auto& c : form.cameras)
       if (c[0]) want.cameras.emplace_back(c);
     out.push_back(want);
   }
   ImGui::SameLine();
-  if (ImGui::Button(s.devices_running ? "Stop devices" : "Start devices"))
-    out.push_back(SetDevicesRunning{!s.devices_running});
+  const char* on_off = s.devices_running ? "Stop devices" : "Start devices";
+  if (ImGui::Button(on_off)) out.push_back(SetDevicesRunning{!s.devices_running});
+  mark_control(controls, on_off);
   ImGui::EndDisabled();
   if (s.frame_rate != 60) {
     ImGui::TextWrapped(
@@ -191,10 +200,11 @@ void found_on_this_machine(const PanelSnapshot& s, std::vector<PanelCommand>& ou
 
 }  // namespace
 
-void draw_devices(const PanelSnapshot& s, DeviceForm& form, std::vector<PanelCommand>& out) {
+void draw_devices(const PanelSnapshot& s, DeviceForm& form, Controls& controls,
+                  std::vector<PanelCommand>& out) {
   devices_in_use(s, out);
   ImGui::Separator();
-  device_choice(s, form, out);
+  device_choice(s, form, controls, out);
   ImGui::Separator();
   found_on_this_machine(s, out);
 }

@@ -1,6 +1,7 @@
 // The panels of the operator panel, each a function drawing from the snapshot.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,13 @@ struct DeviceForm {
   double filled_from_rate = -1;
 };
 
-void draw_devices(const PanelSnapshot& s, DeviceForm& form, std::vector<PanelCommand>& out);
+// Controls drawn this frame, by name (OperatorPanel::controls).
+using Controls = std::map<std::string, ScreenRect>;
+// Records the last item drawn as `name`.
+void mark_control(Controls& controls, const std::string& name);
+
+void draw_devices(const PanelSnapshot& s, DeviceForm& form, Controls& controls,
+                  std::vector<PanelCommand>& out);
 void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
                       std::vector<PanelCommand>& out);

@@ -6,7 +6,9 @@
 // draws; everything it would change goes out as commands.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ui/panel_model.h"
@@ -31,6 +33,9 @@ class OperatorPanel {
   float view_scale(int c) const;
   // The rectangle left for the face last frame (screen pixels; empty when hidden).
   ScreenRect face_rect() const;
+  // Where the controls that tools and tests press were drawn last frame, by
+  // label: tabs as "tab:Devices", items of an open list as "frame rate/30 fps".
+  const std::map<std::string, ScreenRect>& controls() const;
 
  private:
   struct Impl;
