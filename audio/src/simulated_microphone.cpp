@@ -128,7 +128,7 @@ void SimulatedMicrophone::stop() {
 
 capture::GrabStatus SimulatedMicrophone::read(capture::AudioChunk& out, int timeout_ms) {
   if (!running_) return capture::GrabStatus::kEnded;
-  constexpr int64_t kPeriod = 256;  // 16 ms at 16 kHz: under 1/60 s
+  constexpr int64_t kPeriod = 64;  // 4 ms at 16 kHz, as the ALSA microphone reads
   const int rate = timeline_->sample_rate_hz();
   const int64_t due = epoch_ns_ + (next_sample_ + kPeriod) * 1'000'000'000LL / rate;
   if (realtime_) {

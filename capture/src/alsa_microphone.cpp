@@ -3,6 +3,7 @@
 #include <alsa/asoundlib.h>
 #include <soxr.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -12,7 +13,11 @@
 namespace speechface::capture {
 namespace {
 
-constexpr snd_pcm_uframes_t kPeriod = 256;
+// A period of 4 ms at 16 kHz: a block's last sample waits at most that long to
+// be read (it was 16 ms, 8 ms on average of the live latency). The buffer stays
+// at 256 ms, so a loaded host still has room before an overrun.
+constexpr snd_pcm_uframes_t kPeriod = 64;
+constexpr snd_pcm_uframes_t kBuffer = 4096;
 
 class AlsaMicrophone : public Microphone {
  public:
@@ -51,7 +56,7 @@ class AlsaMicrophone : public Microphone {
     device_rate_ = static_cast<int>(rate);
     snd_pcm_uframes_t period = kPeriod * static_cast<snd_pcm_uframes_t>(rate) / 16000;
     need(snd_pcm_hw_params_set_period_size_near(pcm_, hw, &period, nullptr), "period size");
-    snd_pcm_uframes_t buffer = period * 16;
+    snd_pcm_uframes_t buffer = std::max(period * 4, kBuffer * rate / 16000);
     need(snd_pcm_hw_params_set_buffer_size_near(pcm_, hw, &buffer), "buffer size");
     need(snd_pcm_hw_params(pcm_, hw), "hardware parameters");
     period_ = period;
