@@ -249,6 +249,8 @@ void LiveSession::audio_loop(std::shared_ptr<CaptureSession> capture) {
           static_cast<double>(p.block_end_sample + stream_first - slot.audio_first) / rate;
       lips_audio_ns_ = slot.t_ns + static_cast<int64_t>(offset_s * 1e9);
     }
+    ++lips_made_;
+    lips_arrived_.notify_all();
   }
 }
 
@@ -337,10 +339,16 @@ std::array<double, 4> LiveSession::face_lips(int64_t* audio_time_ns) {
   std::lock_guard lock(mutex_);
   if (live_ && paper_model_) {
     *audio_time_ns = lips_audio_ns_;
+    lips_read_ = lips_made_;
     return lips_;
   }
   *audio_time_ns = 0;
   return measured_ ? *measured_ : std::array<double, 4>{};
+}
+
+void LiveSession::wait_for_new_lips(std::chrono::steady_clock::time_point deadline) {
+  std::unique_lock lock(mutex_);
+  lips_arrived_.wait_until(lock, deadline, [&] { return lips_made_ != lips_read_; });
 }
 
 void LiveSession::face_shown(int64_t audio_time_ns, int64_t now_ns) {

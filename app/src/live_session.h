@@ -59,6 +59,10 @@ class LiveSession {
   std::array<double, 4> face_lips(int64_t* audio_time_ns);
   // The panel drew a frame showing audio of `audio_time_ns` at `now_ns`.
   void face_shown(int64_t audio_time_ns, int64_t now_ns);
+  // Waits until `deadline`, or less: until a prediction face_lips has not
+  // returned yet arrives. The panel sleeps out its frames with it, so that live
+  // its frames start as the predictions come instead of up to a frame later.
+  void wait_for_new_lips(std::chrono::steady_clock::time_point deadline);
   // Waits until a lip-sync model is loaded (the demo model is built at start on
   // the simulated rig); false on timeout.
   bool wait_for_model(double timeout_s);
@@ -136,6 +140,8 @@ class LiveSession {
   std::vector<float> history_[4];
   std::array<double, 4> lips_{};
   int64_t lips_audio_ns_ = 0;
+  uint64_t lips_made_ = 0, lips_read_ = 0;  // predictions made, and the newest face_lips read
+  std::condition_variable lips_arrived_;
   std::string model_summary_;
   std::deque<double> latencies_;
   std::condition_variable model_ready_;

@@ -194,7 +194,8 @@ int run_panel(const PanelAppOptions& o) {
       last_state = now;
     }
     if (last) break;
-    window.pace();
+    // Live, the next frame starts when the next prediction arrives (within this frame's 1/60 s).
+    window.pace([&](Clock::time_point until) { session.wait_for_new_lips(until); });
   }
   return 0;
 }

@@ -159,7 +159,8 @@ void PanelWindow::present() {
   g_deferred_releases.clear();
 }
 
-void PanelWindow::pace() {
+void PanelWindow::pace(
+    const std::function<void(std::chrono::steady_clock::time_point)>& sleep_until) {
   // A sleep wakes late (by up to a millisecond on a loaded machine); the next
   // frame's sleep is that much shorter, so frames that fit in 1/60 s keep
   // 60 fps instead of losing the oversleep every frame. A swap that waits for
@@ -170,10 +171,19 @@ void PanelWindow::pace() {
   const auto want = budget - spent - oversleep_;
   oversleep_ = {};
   if (want > nanoseconds::zero()) {
-    const auto before = steady_clock::now();
-    std::this_thread::sleep_for(want);
-    oversleep_ =
-        std::min<steady_clock::duration>(milliseconds(2), steady_clock::now() - before - want);
+    const auto until = steady_clock::now() + want;
+    if (sleep_until) {
+      // Never more than 1 ms early: each frame moves at most that much towards
+      // the news (in a quarter second from the worst phase), and news that
+      // came during the frame cannot run frames back to back (64 fps at most).
+      std::this_thread::sleep_until(std::min(until, frame_start_ + budget - milliseconds(1)));
+      sleep_until(until);
+    } else {
+      std::this_thread::sleep_until(until);
+    }
+    // Woken early, it has not overslept.
+    oversleep_ = std::clamp<steady_clock::duration>(
+        steady_clock::now() - until, steady_clock::duration::zero(), milliseconds(2));
   }
   frame_start_ = steady_clock::now();
 }

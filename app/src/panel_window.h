@@ -36,8 +36,9 @@ class PanelWindow {
   render::RgbImage read_back() const;
   void present();  // swaps
   // Sleeps out the rest of the 1/60 s frame when swapping does not wait for
-  // the display (a virtual framebuffer).
-  void pace();
+  // the display (a virtual framebuffer). `sleep_until`, when given, does the
+  // sleeping and may end it early (something new to show).
+  void pace(const std::function<void(std::chrono::steady_clock::time_point)>& sleep_until = {});
 
  private:
   GLFWwindow* window_ = nullptr;
