@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "thread_name.h"
+
 namespace speechface::app {
 
 using namespace std::chrono_literals;
@@ -82,6 +84,7 @@ void CaptureSession::stop() {
 }
 
 void CaptureSession::camera_loop(size_t c) {
+  name_this_thread("sf-camera-" + std::to_string(c));
   capture::Camera& cam = *cameras_[c];
   DeviceState& state = *camera_state_[c];
   capture::Frame scratch;
@@ -107,6 +110,7 @@ void CaptureSession::camera_loop(size_t c) {
 }
 
 void CaptureSession::microphone_loop() {
+  name_this_thread("sf-microphone");
   capture::AudioChunk scratch;
   scratch.samples.reserve(4096);
   while (running_) {
@@ -130,6 +134,7 @@ void CaptureSession::microphone_loop() {
 }
 
 void CaptureSession::sync_loop() {
+  name_this_thread("sf-av-sync");
   capture::AssemblerOptions o;
   o.cameras = static_cast<int>(cameras_.size());
   o.fps = descriptions_.front().fps;
@@ -223,6 +228,7 @@ void CaptureSession::sync_loop() {
 }
 
 void CaptureSession::recorder_loop(int64_t first_slot) {
+  name_this_thread("sf-recorder");
   capture::AvRing::Reader reader{first_slot, 0};
   capture::AvSlot slot = prototype_;
   uint64_t dropped_seen = 0;

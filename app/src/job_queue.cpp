@@ -2,9 +2,14 @@
 
 #include <exception>
 
+#include "thread_name.h"
+
 namespace speechface::app {
 
-JobQueue::JobQueue(Failed failed) : failed_(std::move(failed)), thread_([this] { loop(); }) {}
+JobQueue::JobQueue(std::string thread_name, Failed failed)
+    : thread_name_(std::move(thread_name)),
+      failed_(std::move(failed)),
+      thread_([this] { loop(); }) {}
 
 JobQueue::~JobQueue() {
   stop();
@@ -35,6 +40,7 @@ void JobQueue::stop() {
 }
 
 void JobQueue::loop() {
+  name_this_thread(thread_name_);
   for (;;) {
     std::pair<std::string, std::function<void()>> job;
     {

@@ -15,9 +15,10 @@ namespace speechface::app {
 
 class JobQueue {
  public:
-  // `failed` hears of a job that threw: its name and what it said.
+  // `failed` hears of a job that threw: its name and what it said. The
+  // thread is called `thread_name` (thread_name.h).
   using Failed = std::function<void(const std::string& job, const std::string& why)>;
-  explicit JobQueue(Failed failed);
+  JobQueue(std::string thread_name, Failed failed);
   ~JobQueue();  // stop()
   JobQueue(const JobQueue&) = delete;
   JobQueue& operator=(const JobQueue&) = delete;
@@ -31,6 +32,7 @@ class JobQueue {
  private:
   void loop();
 
+  std::string thread_name_;
   Failed failed_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;

@@ -12,6 +12,7 @@
 #include "capture/sentence_script.h"
 #include "model_building.h"
 #include "overloaded.h"
+#include "thread_name.h"
 #include "vision/marker_snap.h"
 
 namespace speechface::app {
@@ -41,9 +42,9 @@ void to_rgba(const capture::Image& img, std::vector<uint8_t>& rgba) {
 LiveSession::LiveSession(const LiveOptions& options)
     : options_(options),
       markers_(vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv"))),
-      jobs_(
-          [this](const std::string& job, const std::string& why) { log(job + " failed: " + why); }),
-      device_jobs_([this](const std::string& job, const std::string& why) {
+      jobs_("sf-jobs", [this](const std::string& job,
+                              const std::string& why) { log(job + " failed: " + why); }),
+      device_jobs_("sf-devices", [this](const std::string& job, const std::string& why) {
         std::lock_guard lock(mutex_);
         message_ = job + " failed: " + why;
         devices_changing_ = false;
@@ -97,6 +98,7 @@ void LiveSession::post_job(const std::string& name, std::function<void()> job) {
 }
 
 void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
+  name_this_thread("sf-vision");
   capture::AvSlot slot = capture->slot_prototype();
   std::vector<uint8_t> converted[2];  // the next pictures, RGBA, before they go to rgba_
   int64_t last = -1;
@@ -193,6 +195,7 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
 }
 
 void LiveSession::audio_loop(std::shared_ptr<CaptureSession> capture) {
+  name_this_thread("sf-lip-sync");
   capture::AvRing::Reader reader{capture->ring().written(), 0};
   capture::AvSlot slot = capture->slot_prototype();
   std::unique_ptr<audio::StreamingLipSync> stream;
@@ -255,6 +258,7 @@ void LiveSession::audio_loop(std::shared_ptr<CaptureSession> capture) {
 }
 
 void LiveSession::playback_loop() {
+  name_this_thread("sf-playback");
   std::unique_ptr<capture::AlsaPlayback> out;
   std::vector<int16_t> chunk;
   while (running_) {

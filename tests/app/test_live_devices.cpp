@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
 
 #include "child_process.h"
 #include "live_session_waits.h"
@@ -52,6 +56,29 @@ TEST(LiveDevices, ExposureAndGainReachTheCameras) {
   EXPECT_NE(snap.cameras[0].control_message.find("one frame period"), std::string::npos)
       << snap.cameras[0].control_message;
   EXPECT_EQ(snap.cameras[0].exposure_us, vision::VirtualCamera::kNominalExposureUs);
+}
+
+// The names of this process's threads, as top -H shows them.
+std::set<std::string> thread_names() {
+  std::set<std::string> names;
+  for (const auto& t : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::string name;
+    std::getline(std::ifstream(t.path() / "comm"), name);
+    names.insert(name);
+  }
+  return names;
+}
+
+// Each thread the session owns says what it is.
+TEST(LiveDevices, TheSessionsThreadsAreNamed) {
+  app::LiveSession session(quiet_simulated_rig("live-threads"));
+  const ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return streaming_at(s, 60); }, 30s);
+  ASSERT_TRUE(streaming_at(snap, 60));
+  const auto names = thread_names();
+  for (const char* n : {"sf-camera-0", "sf-camera-1", "sf-microphone", "sf-av-sync", "sf-vision",
+                        "sf-lip-sync", "sf-playback", "sf-jobs", "sf-devices"})
+    EXPECT_TRUE(names.count(n)) << n;
 }
 
 TEST(LiveDevices, SwitchingFrameRateStoppingAndStartingKeepTheSessionRunning) {
