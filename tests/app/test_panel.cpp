@@ -46,6 +46,16 @@ bool screen_fits_panel() {
       GTEST_SKIP() << "no X display: run the tests with ./run.sh test (it uses Xvfb)"; \
   } while (0)
 
+// For the tests that click: a display, xdotool, and a screen the window fits on.
+#define REQUIRE_XDOTOOL_ON_PANEL()                                                          \
+  do {                                                                                      \
+    REQUIRE_DISPLAY();                                                                      \
+    if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (./run.sh installs it)"; \
+    ASSERT_TRUE(screen_fits_panel())                                                        \
+        << "the X screen is smaller than the panel's 1600x900 window: run the tests with "  \
+           "./run.sh test (Xvfb at 1920x1080)";                                             \
+  } while (0)
+
 json read_state(const std::filesystem::path& f) {
   std::ifstream in(f);
   if (!in) return {};
@@ -218,11 +228,7 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
 }
 
 TEST(Panel, OperatorClicksMarkersIntoPlace) {
-  REQUIRE_DISPLAY();
-  if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (./run.sh installs it)";
-  ASSERT_TRUE(screen_fits_panel())
-      << "the X screen is smaller than the panel's 1600x900 window: run the tests with "
-         "./run.sh test (Xvfb at 1920x1080)";
+  REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-click");
   const auto state = dir / "state.json";
   test::ChildProcess panel({test::speechface_binary().string(), "panel", "--no-sim-markers",
@@ -304,11 +310,7 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
 // The Devices tab as the operator uses it: pick 30 fps from the frame-rate
 // list, press "Use these devices", then stop and start the devices.
 TEST(Panel, DevicesTabSwitchesTheFrameRateAndStopsAndStartsTheDevices) {
-  REQUIRE_DISPLAY();
-  if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (./run.sh installs it)";
-  ASSERT_TRUE(screen_fits_panel())
-      << "the X screen is smaller than the panel's 1600x900 window: run the tests with "
-         "./run.sh test (Xvfb at 1920x1080)";
+  REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-devices");
   const auto state = dir / "state.json";
   test::ChildProcess panel({test::speechface_binary().string(), "panel", "--state", state.string(),
@@ -358,11 +360,7 @@ TEST(Panel, DevicesTabSwitchesTheFrameRateAndStopsAndStartsTheDevices) {
 }
 
 TEST(Panel, RKeyRecordsTheNextScriptedTake) {
-  REQUIRE_DISPLAY();
-  if (!have_xdotool()) GTEST_SKIP() << "xdotool is not installed (./run.sh installs it)";
-  ASSERT_TRUE(screen_fits_panel())
-      << "the X screen is smaller than the panel's 1600x900 window: run the tests with "
-         "./run.sh test (Xvfb at 1920x1080)";
+  REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-record");
   const auto state = dir / "state.json";
   test::ChildProcess panel({test::speechface_binary().string(), "panel", "--state", state.string(),
