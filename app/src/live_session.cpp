@@ -341,9 +341,9 @@ void LiveSession::set_models(std::shared_ptr<const audio::Predictor> paper,
 
 std::array<double, 4> LiveSession::face_lips(int64_t* audio_time_ns) {
   std::lock_guard lock(mutex_);
+  lips_read_ = lips_made_;  // shown or not, none of them is news any more
   if (live_ && paper_model_) {
     *audio_time_ns = lips_audio_ns_;
-    lips_read_ = lips_made_;
     return lips_;
   }
   *audio_time_ns = 0;
