@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -156,7 +157,8 @@ TEST(LiveDevices, SwitchingFrameRateStoppingAndStartingKeepTheSessionRunning) {
 }
 
 // From the simulated rig to two real GigE Vision cameras (arv-fake-gv-camera
-// on loopback) at 30 fps, without a microphone, while the session runs.
+// on loopback) at 30 fps, without a microphone, while the session runs; then
+// one of them dies, and the panel says so while the other goes on.
 TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
   auto cam_a = test::start_fake_gige_camera(21);
   auto cam_b = test::start_fake_gige_camera(22);
@@ -177,6 +179,21 @@ TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
   EXPECT_NE(snap.calibration_summary.find("not calibrated"), std::string::npos)
       << snap.calibration_summary;
   EXPECT_FALSE(snap.markers_ready) << "new cameras: the operator places the markers";
+
+  cam_b->kill(SIGKILL);
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) { return s.cameras.size() == 2 && !s.cameras[1].running; },
+      30s);
+  ASSERT_FALSE(snap.cameras[1].running) << "the dead camera still shows as running";
+  EXPECT_NE(snap.cameras[1].error.find("stopped or was disconnected"), std::string::npos)
+      << snap.cameras[1].error;
+  const uint64_t frames = snap.cameras[0].frames;
+  snap = wait_for(
+      session, [&](const ui::PanelSnapshot& s) { return s.cameras[0].frames >= frames + 60; }, 30s);
+  EXPECT_TRUE(snap.cameras[0].running);
+  EXPECT_GE(snap.cameras[0].frames, frames + 60) << "the live camera stopped with the dead one";
+  EXPECT_FALSE(snap.views[0].rgba == nullptr);
 }
 
 }  // namespace
