@@ -14,8 +14,8 @@ namespace speechface::capture {
 namespace {
 
 // A period of 4 ms at 16 kHz: a block's last sample waits at most that long to
-// be read (it was 16 ms, 8 ms on average of the live latency). The buffer stays
-// at 256 ms, so a loaded host still has room before an overrun.
+// be read (with 16 ms periods it waited 8 ms on average, all of it live
+// latency). The buffer stays 256 ms, so a loaded host has room before an overrun.
 constexpr snd_pcm_uframes_t kPeriod = 64;
 constexpr snd_pcm_uframes_t kBuffer = 4096;
 

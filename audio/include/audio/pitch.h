@@ -3,10 +3,11 @@
 // The paper uses "a narrow band analysis to identify tonal components" to decide
 // whether a frame is periodic, aperiodic or mixed and to derive F0. We analyse a
 // window three blocks long (50 ms, longer than the 1/60 s block, so harmonics
-// down to 60 Hz are resolved; features.h says where it sits): its narrow-band power spectrum
-// is turned into the autocorrelation (Wiener–Khinchin) and corrected for the
-// window's own autocorrelation, as in Boersma (1993, "Accurate short-term
-// analysis of the fundamental frequency and the harmonics-to-noise ratio"):
+// down to 60 Hz are resolved; features.h says where it sits): its narrow-band
+// power spectrum is turned into the autocorrelation (Wiener–Khinchin) and
+// corrected for the window's own autocorrelation, as in Boersma (1993,
+// "Accurate short-term analysis of the fundamental frequency and the
+// harmonics-to-noise ratio"):
 //   r(τ) = r_signal(τ) / r_window(τ), both normalised at τ = 0.
 // Peaks in the F0 range are refined by parabolic interpolation; the period is
 // the shortest lag whose peak reaches 90 % of the strongest one (multiples of
