@@ -8,7 +8,8 @@
 #
 #   tests/loop/sim_loop.sh SPEECHFACE_BINARY OUT_DIR      (./run.sh loop does this)
 #
-# Takes about five minutes: the rig runs in real time.
+# Takes about six minutes (the rig runs in real time) and 7 GB of disk: 25
+# takes of lossless video from two cameras.
 set -euo pipefail
 sf="$1"
 out="$2"
@@ -16,6 +17,11 @@ script="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/assets/scripts/paper
 mapfile -t sentences < <(grep -v '^\s*\(#\|$\)' "$script")
 rm -rf "$out/takes" "$out/corpus"
 mkdir -p "$out/takes"
+free_gb=$(df -Pk "$out" | awk 'NR == 2 { print int($4 / 1048576) }')
+if (( free_gb < 8 )); then
+  echo "sim_loop: $out has $free_gb GB free; the 25 takes need about 7 GB. Free some, or give another DIR." >&2
+  exit 1
+fi
 for r in 1 2 3 4 5; do
   for i in $(seq 1 ${#sentences[@]} | shuf --random-source=<(yes "$r")); do
     take="$out/takes/s${i}_r${r}"
