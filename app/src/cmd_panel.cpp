@@ -30,6 +30,9 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
               "Keep real time for an ALSA device that runs faster");
   c->add_flag("--causal", o.live.causal,
               "Live lip-sync without look-ahead (the delay line's past only): less latency");
+  c->add_option("--audio-out", o.live.audio_out,
+                "ALSA device the live demo plays the speech on, delayed to match the face")
+      ->capture_default_str();
   c->add_option("--state", o.state_file,
                 "Write the panel's state as JSON here, ten times a second");
   c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));

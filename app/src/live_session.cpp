@@ -261,28 +261,33 @@ void LiveSession::playback_loop() {
   name_this_thread("sf-playback");
   std::unique_ptr<capture::AlsaPlayback> out;
   std::vector<int16_t> chunk;
+  const audio::Predictor* opened_for = nullptr;  // the model whose delay the output has
   while (running_) {
     bool want = false;
     int64_t delay_samples = 0;
+    const audio::Predictor* model = nullptr;
     {
       std::lock_guard lock(mutex_);
       want = audio_out_;
-      delay_samples = causal_ ? causal_lookahead_samples_ : paper_lookahead_samples_;
+      model = (causal_ ? causal_model_ : paper_model_).get();
+      if (!out || model != opened_for) delay_samples = playback_delay_samples();
     }
     if (!want) {
       out.reset();
       std::this_thread::sleep_for(20ms);
       continue;
     }
+    if (out && model != opened_for) out.reset();  // another mode: another delay to match
     if (!out) {
       try {
-        out = std::make_unique<capture::AlsaPlayback>("default", 16000);
-        // Start behind by the model's look-ahead, so sound and face meet.
+        out = std::make_unique<capture::AlsaPlayback>(options_.audio_out, 16000);
+        opened_for = model;
+        // Start behind by as much as the face lags the voice, so sound and face meet.
         std::vector<int16_t> silence(static_cast<size_t>(delay_samples), 0);
         out->write(silence.data(), silence.size());
         std::lock_guard lock(mutex_);
-        audio_out_status_ =
-            "audio out: delayed " + std::to_string(delay_samples * 1000 / 16000) + " ms";
+        audio_out_status_ = "audio out: delayed " + std::to_string(delay_samples * 1000 / 16000) +
+                            " ms on alsa:" + options_.audio_out;
       } catch (const std::exception& e) {
         std::lock_guard lock(mutex_);
         audio_out_status_ = e.what();
@@ -305,6 +310,15 @@ void LiveSession::playback_loop() {
       audio_out_ = false;
     }
   }
+}
+
+int64_t LiveSession::playback_delay_samples() const {
+  const int64_t lookahead = causal_ ? causal_lookahead_samples_ : paper_lookahead_samples_;
+  // Until the face's own lag has been measured (a second of frames), the look-ahead alone.
+  if (latencies_.size() < 60) return lookahead;
+  std::vector<double> l(latencies_.begin(), latencies_.end());
+  std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(l.size() / 2), l.end());
+  return std::max(lookahead, static_cast<int64_t>(std::lround(l[l.size() / 2] * 16.0)));
 }
 
 bool LiveSession::simulated() const {

@@ -42,7 +42,8 @@ struct LiveOptions {
   bool place_markers_from_simulation = true;  // on the simulated rig, at start
   bool live_on_start = true;                  // start lip-sync as soon as a model is there
   bool pace_microphone = false;
-  bool causal = false;  // live lip-sync without look-ahead from the start
+  bool causal = false;                // live lip-sync without look-ahead from the start
+  std::string audio_out = "default";  // the ALSA device the delayed speech plays on
 };
 
 class LiveSession {
@@ -72,6 +73,10 @@ class LiveSession {
   void vision_loop(std::shared_ptr<CaptureSession> capture);
   void audio_loop(std::shared_ptr<CaptureSession> capture);
   void playback_loop();
+  // How far the speech played back should lag the microphone to meet the face:
+  // the face's measured lag (median), or the model's look-ahead before there is
+  // one. With mutex_ held.
+  int64_t playback_delay_samples() const;
   void post_job(const std::string& name, std::function<void()> job);
   void log(const std::string& line);
   void set_models(std::shared_ptr<const audio::Predictor> paper,

@@ -261,7 +261,10 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           [&](const ui::SetAudioOut& c) {
             std::lock_guard lock(mutex_);
             audio_out_ = c.on;
-            if (!c.on) audio_out_status_.clear();
+            if (!c.on) {
+              audio_out_status_.clear();
+              playback_.clear();  // what was not played yet is not played later
+            }
           },
           [&](const ui::OrbitFace&) {},
           [&](const ui::SetExposureGain& c) {

@@ -1,0 +1,86 @@
+// The live demo's "play the audio, delayed to match": the microphone's speech
+// goes out on the ALSA device the operator chose (--audio-out), behind by as
+// much as the face lags the voice. The device here is ALSA's file plugin, so
+// what was played can be read back.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <vector>
+
+#include "capture/frame.h"
+#include "live_session_waits.h"
+
+namespace speechface {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::vector<int16_t> read_raw(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::vector<int16_t> v(std::filesystem::exists(p) ? std::filesystem::file_size(p) / 2 : 0);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(v.size() * 2));
+  return v;
+}
+
+TEST(LivePlayback, TheSpeechPlaysOnTheChosenDeviceBehindByTheFacesLag) {
+  // The ALSA device "sfplay" writes what it plays to played.raw. ALSA reads
+  // it from $HOME/.asoundrc; the demo model stays where it is cached.
+  const auto home = test::fresh_temp_dir("live-playback-home");
+  const auto played = home / "played.raw";
+  std::ofstream(home / ".asoundrc") << "pcm.sfplay {\n type file\n slave.pcm \"null\"\n file \""
+                                    << played.string() << "\"\n format \"raw\"\n}\n";
+  const char* old_home = std::getenv("HOME");
+  if (!std::getenv("XDG_CACHE_HOME") && old_home)
+    setenv("XDG_CACHE_HOME", (std::filesystem::path(old_home) / ".cache").c_str(), 1);
+  setenv("HOME", home.c_str(), 1);
+
+  app::LiveOptions o = test::quiet_simulated_rig("live-playback");
+  o.live_on_start = true;
+  o.audio_out = "sfplay";
+  app::LiveSession session(o);
+  ASSERT_TRUE(session.wait_for_model(600)) << "no demo model";
+  // The face is shown (as the panel would show it) until its lag is measured.
+  ui::PanelSnapshot snap;
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < until) {
+    int64_t audio_ns = 0;
+    session.face_lips(&audio_ns);
+    session.face_shown(audio_ns, capture::monotonic_ns());
+    session.snapshot(snap);
+    if (snap.latency_ms > 0 && snap.history[0].size() > 120) break;
+    std::this_thread::sleep_for(16ms);
+  }
+  ASSERT_GT(snap.latency_ms, snap.lookahead_ms) << "no live lip-sync";
+  session.handle(ui::SetAudioOut{true});
+  snap = test::wait_for(
+      session, [](const ui::PanelSnapshot& s) { return !s.audio_out_status.empty(); }, 10s);
+  ASSERT_NE(snap.audio_out_status.find("delayed"), std::string::npos) << snap.audio_out_status;
+  EXPECT_NE(snap.audio_out_status.find("alsa:sfplay"), std::string::npos) << snap.audio_out_status;
+  std::this_thread::sleep_for(3s);
+  session.handle(ui::SetAudioOut{false});
+  std::this_thread::sleep_for(200ms);
+
+  // Silence for the delay the status names, then the speech, as it came in.
+  const int delay_ms =
+      std::stoi(snap.audio_out_status.substr(snap.audio_out_status.find("delayed") + 8));
+  // The face lags by the look-ahead and the time to get a prediction on screen.
+  EXPECT_GT(delay_ms, snap.lookahead_ms + 3) << "the delay is the face's lag, not the look-ahead";
+  EXPECT_NEAR(delay_ms, snap.latency_ms, 6.0) << "the delay is the face's measured lag";
+  std::printf("look-ahead %.1f ms, face lag %.1f ms, audio delayed %d ms\n", snap.lookahead_ms,
+              snap.latency_ms, delay_ms);
+  const std::vector<int16_t> out = read_raw(played);
+  const size_t delay = static_cast<size_t>(delay_ms) * 16;
+  ASSERT_GT(out.size(), delay + 2 * 16000u) << "less than 2 s played in 3 s";
+  for (size_t i = 0; i + 16 < delay; ++i) ASSERT_EQ(out[i], 0) << "sample " << i;
+  int loud = 0;
+  for (size_t i = delay; i < out.size(); ++i) loud += std::abs(out[i]) > 1000;
+  EXPECT_GT(loud, 1000) << "no speech came out";
+}
+
+}  // namespace
+}  // namespace speechface
