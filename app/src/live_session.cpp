@@ -290,7 +290,9 @@ void LiveSession::playback_loop() {
                             " ms on alsa:" + options_.audio_out;
       } catch (const std::exception& e) {
         std::lock_guard lock(mutex_);
-        audio_out_status_ = e.what();
+        audio_out_status_ =
+            std::string(e.what()) +
+            "; speechface panel --audio-out DEVICE plays on another (aplay -L lists them)";
         audio_out_ = false;
         continue;
       }

@@ -82,5 +82,21 @@ TEST(LivePlayback, TheSpeechPlaysOnTheChosenDeviceBehindByTheFacesLag) {
   EXPECT_GT(loud, 1000) << "no speech came out";
 }
 
+// A device that cannot be opened: the panel says which and how to choose
+// another, and audio out goes off again.
+TEST(LivePlayback, AnOutputThatCannotBeOpenedIsReported) {
+  app::LiveOptions o = test::quiet_simulated_rig("live-playback-bad");
+  o.audio_out = "no-such-output";
+  app::LiveSession session(o);
+  session.handle(ui::SetAudioOut{true});
+  const ui::PanelSnapshot snap = test::wait_for(
+      session, [](const ui::PanelSnapshot& s) { return !s.audio_out_status.empty(); }, 10s);
+  EXPECT_NE(snap.audio_out_status.find("alsa:no-such-output: no audio output"), std::string::npos)
+      << snap.audio_out_status;
+  EXPECT_NE(snap.audio_out_status.find("--audio-out DEVICE"), std::string::npos)
+      << snap.audio_out_status;
+  EXPECT_FALSE(snap.audio_out);
+}
+
 }  // namespace
 }  // namespace speechface
