@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -27,6 +29,34 @@ std::vector<int16_t> read_raw(const std::filesystem::path& p) {
   return v;
 }
 
+// $HOME set to `home` (where ALSA finds .asoundrc) while it lives, with the
+// cache (the demo model) left where it was; both as before afterwards.
+class EnvironmentFor {
+ public:
+  explicit EnvironmentFor(const std::filesystem::path& home) {
+    if (const char* h = std::getenv("HOME")) home_ = h;
+    if (const char* c = std::getenv("XDG_CACHE_HOME")) cache_ = c;
+    if (!cache_ && home_) setenv("XDG_CACHE_HOME", (*home_ + "/.cache").c_str(), 1);
+    setenv("HOME", home.c_str(), 1);
+  }
+  ~EnvironmentFor() {
+    restore("HOME", home_);
+    restore("XDG_CACHE_HOME", cache_);
+  }
+  EnvironmentFor(const EnvironmentFor&) = delete;
+  EnvironmentFor& operator=(const EnvironmentFor&) = delete;
+
+ private:
+  static void restore(const char* name, const std::optional<std::string>& value) {
+    if (value) {
+      setenv(name, value->c_str(), 1);
+    } else {
+      unsetenv(name);
+    }
+  }
+  std::optional<std::string> home_, cache_;
+};
+
 TEST(LivePlayback, TheSpeechPlaysOnTheChosenDeviceBehindByTheFacesLag) {
   // The ALSA device "sfplay" writes what it plays to played.raw. ALSA reads
   // it from $HOME/.asoundrc; the demo model stays where it is cached.
@@ -34,10 +64,7 @@ TEST(LivePlayback, TheSpeechPlaysOnTheChosenDeviceBehindByTheFacesLag) {
   const auto played = home / "played.raw";
   std::ofstream(home / ".asoundrc") << "pcm.sfplay {\n type file\n slave.pcm \"null\"\n file \""
                                     << played.string() << "\"\n format \"raw\"\n}\n";
-  const char* old_home = std::getenv("HOME");
-  if (!std::getenv("XDG_CACHE_HOME") && old_home)
-    setenv("XDG_CACHE_HOME", (std::filesystem::path(old_home) / ".cache").c_str(), 1);
-  setenv("HOME", home.c_str(), 1);
+  const EnvironmentFor alsa_here(home);
 
   app::LiveOptions o = test::quiet_simulated_rig("live-playback");
   o.live_on_start = true;
@@ -65,7 +92,7 @@ TEST(LivePlayback, TheSpeechPlaysOnTheChosenDeviceBehindByTheFacesLag) {
   session.handle(ui::SetAudioOut{false});
   std::this_thread::sleep_for(200ms);
 
-  // Silence for the delay the status names, then the speech, as it came in.
+  // Silence for the delay the status names, then the speech.
   const int delay_ms =
       std::stoi(snap.audio_out_status.substr(snap.audio_out_status.find("delayed") + 8));
   // The face lags by the look-ahead and the time to get a prediction on screen.
