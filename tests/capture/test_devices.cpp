@@ -353,10 +353,15 @@ TEST(GigE, ACameraKilledMidTakeEndsItsStreamWhileTheRestContinues) {
     }
   }
   EXPECT_TRUE(ended) << "the killed camera's end is logged";
-  // The other camera went on; the fake camera itself sometimes stalls for a
-  // few frames under load (Aravis PR #1089), and each one it skips is listed.
+  // The other camera went on. The fake camera itself sometimes stalls for a
+  // few frames under load (Aravis PR #1089): each frame it skips is listed as
+  // missing, and each period it was only late for went out as the other
+  // camera's frame alone, listed as unpaired. So every slot is accounted for.
+  int64_t alone_1 = 0;
+  for (const auto& g : s.gaps)
+    if (g.kind == capture::GapKind::kUnpaired && g.device == 1) alone_1 += g.count;
   EXPECT_GE(s.cameras[0].frames, 340);
-  EXPECT_GE(s.cameras[0].frames + s.cameras[0].missing, 359);
+  EXPECT_GE(s.cameras[0].frames + s.cameras[0].missing + alone_1, 359);
   EXPECT_LT(s.cameras[1].frames, 130);  // the killed one stopped
   // And so did the audio: all of the take's span (6 s, more where the fake
   // camera stalled and its slots spread), without a gap.
