@@ -315,12 +315,21 @@ void LiveSession::playback_loop() {
 }
 
 int64_t LiveSession::playback_delay_samples() const {
-  const int64_t lookahead = causal_ ? causal_lookahead_samples_ : paper_lookahead_samples_;
   // Until the face's own lag has been measured (a second of frames), the look-ahead alone.
-  if (latencies_.size() < 60) return lookahead;
+  if (latencies_.size() < 60) return lookahead_samples();
+  return std::max(lookahead_samples(),
+                  static_cast<int64_t>(std::lround(latency_median_p95().first * 16.0)));
+}
+
+int64_t LiveSession::lookahead_samples() const {
+  return causal_ ? causal_lookahead_samples_ : paper_lookahead_samples_;
+}
+
+std::pair<double, double> LiveSession::latency_median_p95() const {
+  if (latencies_.empty()) return {0, 0};
   std::vector<double> l(latencies_.begin(), latencies_.end());
-  std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(l.size() / 2), l.end());
-  return std::max(lookahead, static_cast<int64_t>(std::lround(l[l.size() / 2] * 16.0)));
+  std::sort(l.begin(), l.end());
+  return {l[l.size() / 2], l[std::min(l.size() - 1, l.size() * 95 / 100)]};
 }
 
 bool LiveSession::simulated() const {

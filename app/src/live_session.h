@@ -21,6 +21,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "audio/streaming_lip_sync.h"
@@ -77,6 +78,11 @@ class LiveSession {
   // the face's measured lag (median), or the model's look-ahead before there is
   // one. With mutex_ held.
   int64_t playback_delay_samples() const;
+  // The look-ahead of the model in use, in samples. With mutex_ held.
+  int64_t lookahead_samples() const;
+  // The live latency (sound to face on screen) over the last frames, in ms:
+  // median and 95th percentile; {0, 0} before any. With mutex_ held.
+  std::pair<double, double> latency_median_p95() const;
   void post_job(const std::string& name, std::function<void()> job);
   void log(const std::string& line);
   void set_models(std::shared_ptr<const audio::Predictor> paper,

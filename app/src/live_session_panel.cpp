@@ -1,6 +1,7 @@
 // LiveSession: what the panel sees (snapshot) and what it asks for (handle).
 #include <algorithm>
 #include <cstdio>
+#include <tuple>
 
 #include "live_session.h"
 #include "overloaded.h"
@@ -133,15 +134,8 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   s.live = live_;
   s.causal = causal_;
   s.lips = live_ && paper_model_ ? lips_ : (measured_ ? *measured_ : std::array<double, 4>{});
-  if (!latencies_.empty()) {
-    std::vector<double> l(latencies_.begin(), latencies_.end());
-    std::sort(l.begin(), l.end());
-    s.latency_ms = l[l.size() / 2];
-    s.latency_p95_ms = l[std::min(l.size() - 1, l.size() * 95 / 100)];
-  }
-  s.lookahead_ms =
-      1000.0 * static_cast<double>(causal_ ? causal_lookahead_samples_ : paper_lookahead_samples_) /
-      16000.0;
+  if (!latencies_.empty()) std::tie(s.latency_ms, s.latency_p95_ms) = latency_median_p95();
+  s.lookahead_ms = 1000.0 * static_cast<double>(lookahead_samples()) / 16000.0;
   s.audio_out = audio_out_;
   s.audio_out_status = audio_out_status_;
   s.message = message_;
