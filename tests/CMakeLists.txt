@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test helpers: paths to the shared real data and to the built executable.
-add_library(speechface_test_support STATIC support/test_paths.cpp support/child_process.cpp)
+add_library(speechface_test_support STATIC support/test_paths.cpp support/child_process.cpp
+  support/raw_pcm.cpp)
 target_include_directories(speechface_test_support PUBLIC support)
 target_compile_definitions(speechface_test_support PRIVATE
   SPEECHFACE_SHARED_DATA="${SPEECHFACE_SHARED_DATA}"

@@ -16,18 +16,12 @@
 
 #include "capture/frame.h"
 #include "live_session_waits.h"
+#include "raw_pcm.h"
 
 namespace speechface {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::vector<int16_t> read_raw(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::vector<int16_t> v(std::filesystem::exists(p) ? std::filesystem::file_size(p) / 2 : 0);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(v.size() * 2));
-  return v;
-}
 
 // $HOME set to `home` (where ALSA finds .asoundrc) while it lives, with the
 // cache (the demo model) left where it was; both as before afterwards.
@@ -100,7 +94,7 @@ TEST(LivePlayback, TheSpeechPlaysOnTheChosenDeviceBehindByTheFacesLag) {
   EXPECT_NEAR(delay_ms, snap.latency_ms, 6.0) << "the delay is the face's measured lag";
   std::printf("look-ahead %.1f ms, face lag %.1f ms, audio delayed %d ms\n", snap.lookahead_ms,
               snap.latency_ms, delay_ms);
-  const std::vector<int16_t> out = read_raw(played);
+  const std::vector<int16_t> out = test::read_raw_pcm(played);
   const size_t delay = static_cast<size_t>(delay_ms) * 16;
   ASSERT_GT(out.size(), delay + 2 * 16000u) << "less than 2 s played in 3 s";
   for (size_t i = 0; i + 16 < delay; ++i) ASSERT_EQ(out[i], 0) << "sample " << i;

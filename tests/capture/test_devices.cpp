@@ -16,6 +16,7 @@
 #include "capture_session.h"
 #include "child_process.h"
 #include "devices.h"
+#include "raw_pcm.h"
 #include "test_paths.h"
 
 namespace speechface {
@@ -38,13 +39,6 @@ std::filesystem::path alsa_file_microphone(const std::filesystem::path& home, do
       << raw.string() << "\"\n format \"raw\"\n}\n";
   setenv("HOME", home.c_str(), 1);
   return raw;
-}
-
-std::vector<int16_t> read_raw(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::vector<int16_t> v(std::filesystem::file_size(p) / 2);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(v.size() * 2));
-  return v;
 }
 
 // The fake camera's test pattern: p(x, y) = (p(0, 0) + x + y) mod 255.
@@ -192,7 +186,7 @@ TEST(GigE, TwoFakeCamerasAndAFileMicrophoneForTenSeconds) {
     ++checked;
   }
   // The audio is the input file, bit for bit, over the recorded span.
-  const std::vector<int16_t> input = read_raw(raw);
+  const std::vector<int16_t> input = test::read_raw_pcm(raw);
   const std::vector<int16_t> wav = take.audio();
   ASSERT_FALSE(take.audio_chunks().empty());
   const auto offset = static_cast<size_t>(take.audio_chunks().front().first_sample);
