@@ -48,12 +48,14 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["markers"] = nlohmann::json::array();
   j["truth"] = nlohmann::json::array();
   for (int c = 0; c < 2; ++c) {
-    const ui::ScreenRect r = panel.view_rect(c);
-    j["views"].push_back({{"x", r.x},
-                          {"y", r.y},
-                          {"w", r.w},
-                          {"h", r.h},
-                          {"scale", panel.view_scale(c)},
+    const ui::ViewPlacement v = panel.view(c);
+    j["views"].push_back({{"x", v.rect.x},
+                          {"y", v.rect.y},
+                          {"w", v.rect.w},
+                          {"h", v.rect.h},
+                          {"scale", v.scale},
+                          {"image_x0", v.image_x0},
+                          {"image_y0", v.image_y0},
                           {"image_width", s.views[c].width},
                           {"image_height", s.views[c].height}});
     nlohmann::json m = nlohmann::json::array();

@@ -3,6 +3,7 @@
 // state file the panel writes (--state) and through its screenshot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -94,12 +95,22 @@ void xdotool(const std::string& args) {
   ASSERT_EQ(r.exit_code, 0) << "xdotool " << args << ": " << r.out;
 }
 
-// Screen position of image pixel (x, y) in camera view `c`.
+// Screen position of image pixel (x, y) in camera view `c`, zoomed or not.
 std::pair<int, int> screen_of(const json& s, int c, double x, double y) {
   const json& v = s["views"][c];
   const double scale = v["scale"].get<double>();
-  return {static_cast<int>(std::lround(v["x"].get<double>() + x * scale)),
-          static_cast<int>(std::lround(v["y"].get<double>() + y * scale))};
+  return {static_cast<int>(
+              std::lround(v["x"].get<double>() + (x - v["image_x0"].get<double>()) * scale)),
+          static_cast<int>(
+              std::lround(v["y"].get<double>() + (y - v["image_y0"].get<double>()) * scale))};
+}
+
+// The image pixel at screen position (x, y) in camera view `c`.
+std::pair<double, double> image_of(const json& s, int c, int x, int y) {
+  const json& v = s["views"][c];
+  const double scale = v["scale"].get<double>();
+  return {v["image_x0"].get<double>() + (x - v["x"].get<double>()) / scale,
+          v["image_y0"].get<double>() + (y - v["y"].get<double>()) / scale};
 }
 
 // Clicks the centre of the control the panel drew as `name` (its "controls"
@@ -303,6 +314,108 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
   EXPECT_LT(distance_to_truth(s, 0, 6), 1.0);
   EXPECT_EQ(s["next_marker"], 6);  // the right view's nose tip is next
   EXPECT_EQ(s["next_camera"], 1);
+  panel.kill(SIGTERM);
+  EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
+}
+
+// Zooming a view for a closer look: the wheel zooms about the mouse (the pixel
+// under it stays there), the right button drags the picture, a Shift-click on
+// the zoomed picture places the marker on the image pixel under the mouse, and
+// "Whole pictures" zooms out again.
+TEST(Panel, ZoomedViewPlacesMarkersWhereClicked) {
+  REQUIRE_XDOTOOL_ON_PANEL();
+  const auto dir = test::fresh_temp_dir("panel-zoom");
+  const auto state = dir / "state.json";
+  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--no-sim-markers",
+                            "--state", state.string(), "--session", (dir / "session").string()},
+                           (dir / "panel.log").string());
+  json s = wait_for_state(
+      state,
+      [](const json& j) {
+        return j["views"][0]["w"].get<double>() > 0 && j["truth"][0].size() == 27;
+      },
+      60s);
+  ASSERT_EQ(s["truth"][0].size(), 27u) << "see " << (dir / "panel.log");
+  ASSERT_EQ(s["next_marker"], 0);
+  ASSERT_EQ(s["next_camera"], 0);
+  const std::string win = panel_window();
+  ASSERT_FALSE(win.empty()) << "no panel window";
+  const double fit = s["views"][0]["scale"].get<double>();
+  EXPECT_EQ(s["views"][0]["image_x0"], 0.0);
+  // Four notches of the wheel over the first marker the panel asks for.
+  const json t0 = s["truth"][0][0];
+  const auto [mx, my] = screen_of(s, 0, t0["x"].get<double>(), t0["y"].get<double>());
+  const auto [ix, iy] = image_of(s, 0, mx, my);
+  xdotool("mousemove --window " + win + " " + std::to_string(mx) + " " + std::to_string(my) +
+          " sleep 0.2 click 4 sleep 0.1 click 4 sleep 0.1 click 4 sleep 0.1 click 4");
+  s = wait_for_state(
+      state, [&](const json& j) { return j["views"][0]["scale"].get<double>() > 2 * fit; }, 5s);
+  const double scale = s["views"][0]["scale"].get<double>();
+  EXPECT_NEAR(scale, fit * std::pow(1.25, 4), 0.01 * fit);
+  EXPECT_EQ(s["views"][1]["scale"].get<double>(), fit);  // the other view is as it was
+  {
+    const auto [jx, jy] = image_of(s, 0, mx, my);
+    EXPECT_NEAR(jx, ix, 0.01);
+    EXPECT_NEAR(jy, iy, 0.01);
+  }
+  // Shift-click 1.5 image pixels right of the marker's centre: placed on the
+  // image pixel under the mouse. The head sways, so the marker's centre at the
+  // moment the click is taken lies between where the state files before and
+  // after it saw it; the marker keeps its offset from the centre once placed.
+  {
+    const json before = read_state(state);
+    const json& t = before["truth"][0][0];
+    const auto [x, y] = screen_of(before, 0, t["x"].get<double>() + 1.5, t["y"].get<double>());
+    const auto [cx, cy] = image_of(before, 0, x, y);  // the pixel under that screen position
+    xdotool("mousemove --window " + win + " " + std::to_string(x) + " " + std::to_string(y) +
+            " sleep 0.1 keydown shift sleep 0.1 click 1 sleep 0.1 keyup shift");
+    s = wait_for_state(
+        state, [](const json& j) { return j["markers"][0][0]["state"] == 1; }, 5s);
+    ASSERT_EQ(s["markers"][0][0]["state"], 1) << "the click did not place the marker";
+    const json& mk = s["markers"][0][0];
+    const json& after = s["truth"][0][0];
+    // Where the centre was when the click was taken, if it was placed at (cx, cy).
+    const double px = cx - (mk["x"].get<double>() - after["x"].get<double>());
+    const double py = cy - (mk["y"].get<double>() - after["y"].get<double>());
+    const double ax = t["x"].get<double>(), ay = t["y"].get<double>();
+    const double dx = after["x"].get<double>() - ax, dy = after["y"].get<double>() - ay;
+    const double along =
+        std::clamp(((px - ax) * dx + (py - ay) * dy) / std::max(1e-9, dx * dx + dy * dy), 0.0, 1.0);
+    EXPECT_LT(std::hypot(px - (ax + along * dx), py - (ay + along * dy)), 0.3)
+        << "clicked image pixel " << cx << ", " << cy << "; marker " << mk << "; centre before "
+        << t << ", after " << after;
+  }
+  // The right button drags the picture: 60 screen pixels left, 30 up.
+  {
+    const double x0 = s["views"][0]["image_x0"].get<double>();
+    const double y0 = s["views"][0]["image_y0"].get<double>();
+    xdotool("mousemove --window " + win + " " + std::to_string(mx) + " " + std::to_string(my) +
+            " sleep 0.1 mousedown 3 sleep 0.1 mousemove --window " + win + " " +
+            std::to_string(mx - 30) + " " + std::to_string(my - 15) +
+            " sleep 0.1 mousemove --window " + win + " " + std::to_string(mx - 60) + " " +
+            std::to_string(my - 30) + " sleep 0.1 mouseup 3");
+    // (Until the panel has taken both moves.)
+    s = wait_for_state(
+        state,
+        [&](const json& j) {
+          return std::abs(j["views"][0]["image_x0"].get<double>() - (x0 + 60 / scale)) < 0.5;
+        },
+        5s);
+    EXPECT_NEAR(s["views"][0]["image_x0"].get<double>(), x0 + 60 / scale, 0.5);
+    EXPECT_NEAR(s["views"][0]["image_y0"].get<double>(), y0 + 30 / scale, 0.5);
+  }
+  click_control(state, win, "Whole pictures");
+  s = wait_for_state(
+      state,
+      [&](const json& j) {
+        return j["views"][0]["scale"].get<double>() == fit &&
+               !j["controls"].contains("Whole pictures");
+      },
+      5s);
+  EXPECT_EQ(s["views"][0]["scale"].get<double>(), fit);
+  EXPECT_EQ(s["views"][0]["image_x0"], 0.0);
+  EXPECT_EQ(s["views"][0]["image_y0"], 0.0);
+  EXPECT_FALSE(s["controls"].contains("Whole pictures"));
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
 }

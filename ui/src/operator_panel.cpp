@@ -3,6 +3,8 @@
 #include <epoxy/gl.h>
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "panels.h"
 
 namespace speechface::ui {
@@ -13,6 +15,7 @@ struct OperatorPanel::Impl {
   detail::DeviceForm devices;
   ScreenRect face;
   detail::Controls controls;
+  float cameras_content_h = 0;  // how tall the camera window's content was last frame
 };
 
 OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
@@ -23,11 +26,9 @@ OperatorPanel::~OperatorPanel() {
   }
 }
 
-ScreenRect OperatorPanel::view_rect(int c) const {
-  return impl_->views[c].rect;
-}
-float OperatorPanel::view_scale(int c) const {
-  return impl_->views[c].scale;
+ViewPlacement OperatorPanel::view(int c) const {
+  const detail::CameraViewState& v = impl_->views[c];
+  return {v.rect, v.scale, v.x0, v.y0};
 }
 ScreenRect OperatorPanel::face_rect() const {
   return impl_->face;
@@ -98,13 +99,22 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
   }
   ImGui::End();
 
+  // The camera window is as tall as its views were last frame (their size
+  // follows the width); the live plots below get the rest of the height.
+  const float cameras_h = impl_->cameras_content_h > 0
+                              ? std::clamp(impl_->cameras_content_h, size.y * 0.3f, size.y * 0.62f)
+                              : size.y * 0.62f;
   ImGui::SetNextWindowPos({left_w, 0});
-  ImGui::SetNextWindowSize({mid_w, size.y * 0.62f});
-  if (ImGui::Begin("Cameras", nullptr, fixed)) detail::draw_cameras(s, impl_->views, out);
+  ImGui::SetNextWindowSize({mid_w, cameras_h});
+  // The wheel zooms the views; it does not scroll their window.
+  if (ImGui::Begin("Cameras", nullptr, fixed | ImGuiWindowFlags_NoScrollWithMouse)) {
+    detail::draw_cameras(s, impl_->views, impl_->controls, out);
+    impl_->cameras_content_h = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y;
+  }
   ImGui::End();
 
-  ImGui::SetNextWindowPos({left_w, size.y * 0.62f});
-  ImGui::SetNextWindowSize({mid_w, size.y * 0.38f});
+  ImGui::SetNextWindowPos({left_w, cameras_h});
+  ImGui::SetNextWindowSize({mid_w, size.y - cameras_h});
   if (ImGui::Begin("Live lip-sync", nullptr, fixed)) detail::draw_live(s, out);
   ImGui::End();
 

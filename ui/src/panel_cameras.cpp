@@ -1,8 +1,9 @@
 // The two camera views: live pictures, markers with labels and confidence,
 // placement by click (the panel asks for each marker in turn, in both views),
-// drag to correct, a lost marker placed again with one click. A loupe shows
-// the picture around the mouse at full resolution and more while placing; a
-// click goes to the marker's centre nearby unless Shift is held.
+// drag to correct, a lost marker placed again with one click. The wheel zooms
+// a view about the mouse and the right button drags it. A loupe shows the
+// picture around the mouse at full resolution and more while placing; a click
+// goes to the marker's centre nearby unless Shift is held.
 #include <epoxy/gl.h>
 #include <imgui.h>
 
@@ -58,42 +59,86 @@ void loupe(const CameraViewState& v, const CameraImage& img, float mx, float my,
   ImGui::EndTooltip();
 }
 
+// Wheel zooms about the mouse, the right button drags the picture; the view
+// never shows beyond the picture's edges.
+void zoom_and_pan(CameraViewState& v, const CameraImage& img, float fit, const ImVec2& origin,
+                  bool hovered) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 mouse = io.MousePos;
+  if (hovered && io.MouseWheel != 0) {
+    const float mx = v.x0 + (mouse.x - origin.x) / v.scale;
+    const float my = v.y0 + (mouse.y - origin.y) / v.scale;
+    v.zoom = std::clamp(v.zoom * std::pow(1.25f, io.MouseWheel), 1.0f, 8.0f);
+    v.scale = fit * v.zoom;
+    v.x0 = mx - (mouse.x - origin.x) / v.scale;  // the pixel under the mouse stays there
+    v.y0 = my - (mouse.y - origin.y) / v.scale;
+  }
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) v.panning = true;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) v.panning = false;
+  if (v.panning) {
+    v.x0 -= io.MouseDelta.x / v.scale;
+    v.y0 -= io.MouseDelta.y / v.scale;
+  }
+  const float w = static_cast<float>(img.width), h = static_cast<float>(img.height);
+  v.x0 = std::clamp(v.x0, 0.0f, w - w / v.zoom);
+  v.y0 = std::clamp(v.y0, 0.0f, h - h / v.zoom);
+}
+
 void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
           std::vector<PanelCommand>& out) {
   const CameraImage& img = s.views[c];
   upload(v, img);
   ImGui::BeginGroup();
   ImGui::Text("camera %d%s", c, c == 0 ? " (left)" : " (right)");
+  if (v.zoom > 1) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%.1fx", v.zoom);
+  }
   if (!v.texture || img.width == 0) {
     ImGui::Dummy({width, width * 0.75f});
     ImGui::EndGroup();
     return;
   }
-  v.scale = width / static_cast<float>(img.width);
-  const ImVec2 size{width, static_cast<float>(img.height) * v.scale};
+  const float fit = width / static_cast<float>(img.width);
+  const ImVec2 size{width, static_cast<float>(img.height) * fit};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   v.rect = {origin.x, origin.y, size.x, size.y};
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)), size);
+  v.scale = fit * v.zoom;
+  // Zoomed before the picture is drawn, so the picture and its markers agree.
+  const ImVec2 far{origin.x + size.x, origin.y + size.y};
+  zoom_and_pan(v, img, fit, origin,
+               ImGui::IsWindowHovered() && ImGui::IsMouseHoveringRect(origin, far));
+  const float iw = static_cast<float>(img.width), ih = static_cast<float>(img.height);
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)), size,
+               {v.x0 / iw, v.y0 / ih}, {(v.x0 + iw / v.zoom) / iw, (v.y0 + ih / v.zoom) / ih});
+  const bool hovered = ImGui::IsItemHovered();
+  const auto on_screen = [&](float x, float y) {
+    return ImVec2{origin.x + (x - v.x0) * v.scale, origin.y + (y - v.y0) * v.scale};
+  };
   ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(origin, far, true);
   const ImVec2 mouse = ImGui::GetMousePos();
-  const float mx = (mouse.x - origin.x) / v.scale, my = (mouse.y - origin.y) / v.scale;
+  const float mx = v.x0 + (mouse.x - origin.x) / v.scale;
+  const float my = v.y0 + (mouse.y - origin.y) / v.scale;
   if (v.show_truth) {
     for (const MarkerView& t : img.truth) {
-      const ImVec2 p{origin.x + t.x * v.scale, origin.y + t.y * v.scale};
+      const ImVec2 p = on_screen(t.x, t.y);
       dl->AddLine({p.x - 3, p.y}, {p.x + 3, p.y}, IM_COL32(255, 255, 255, 200));
       dl->AddLine({p.x, p.y - 3}, {p.x, p.y + 3}, IM_COL32(255, 255, 255, 200));
     }
   }
-  // Markers.
+  // Markers, each labelled with its feature point and confidence (a lost one
+  // always, in red, so it is found and placed again).
   int near = -1;
   float near_d = 8.0f / v.scale;
   for (size_t m = 0; m < img.markers.size(); ++m) {
     const MarkerView& mk = img.markers[m];
     if (mk.state == 0) continue;
-    const ImVec2 p{origin.x + mk.x * v.scale, origin.y + mk.y * v.scale};
-    const ImU32 col = mk.state == 2 ? IM_COL32(255, 60, 60, 255) : IM_COL32(80, 255, 120, 220);
-    dl->AddCircle(p, mk.state == 2 ? 7.0f : 4.5f, col, 12, mk.state == 2 ? 2.5f : 1.5f);
-    if (m < s.marker_names.size()) {
+    const bool lost = mk.state == 2;
+    const ImVec2 p = on_screen(mk.x, mk.y);
+    const ImU32 col = lost ? IM_COL32(255, 60, 60, 255) : IM_COL32(80, 255, 120, 220);
+    dl->AddCircle(p, lost ? 7.0f : 4.5f, col, 12, lost ? 2.5f : 1.5f);
+    if ((v.show_labels || lost) && m < s.marker_names.size()) {
       char label[48];
       std::snprintf(label, sizeof label, "%s %.2f",
                     s.marker_names[m].substr(0, s.marker_names[m].find(' ')).c_str(),
@@ -102,16 +147,6 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
     }
     const float d = std::hypot(mk.x - mx, mk.y - my);
     if (d < near_d) near_d = d, near = static_cast<int>(m);
-  }
-  // Labels: the feature point, and the confidence of the marker under the mouse.
-  for (size_t m = 0; m < img.markers.size() && m < s.marker_names.size(); ++m) {
-    const MarkerView& mk = img.markers[m];
-    if (mk.state == 0) continue;
-    const ImVec2 p{origin.x + mk.x * v.scale, origin.y + mk.y * v.scale};
-    const std::string fdp = s.marker_names[m].substr(0, s.marker_names[m].find(' '));
-    dl->AddText({p.x + 4, p.y - 13},
-                mk.state == 2 ? IM_COL32(255, 90, 90, 255) : IM_COL32(200, 255, 210, 170),
-                fdp.c_str());
   }
   char tip[160] = "";
   if (near >= 0) {
@@ -123,13 +158,10 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
   // The marker the panel asks for next, in this view.
   const bool asking = !s.markers_ready && s.next_camera == c &&
                       s.next_marker < static_cast<int>(s.marker_names.size());
-  if (asking)
-    dl->AddRect(origin, {origin.x + size.x, origin.y + size.y}, IM_COL32(255, 220, 80, 255), 0, 0,
-                2.5f);
+  if (asking) dl->AddRect(origin, far, IM_COL32(255, 220, 80, 255), 0, 0, 2.5f);
   const bool exact = ImGui::GetIO().KeyShift;
-  if (ImGui::IsItemHovered() && (asking || v.dragging >= 0 || near >= 0))
-    loupe(v, img, mx, my, tip);
-  if (ImGui::IsItemHovered()) {
+  if (hovered && !v.panning && (asking || v.dragging >= 0 || near >= 0)) loupe(v, img, mx, my, tip);
+  if (hovered) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       if (near >= 0 && img.markers[static_cast<size_t>(near)].state == 2) {
         out.push_back(PlaceMarker{c, near, mx, my, exact});  // a lost one: placed again
@@ -143,6 +175,7 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
       dl->AddCircle(mouse, 6, IM_COL32(255, 220, 80, 255), 12, 2);
     }
   }
+  dl->PopClipRect();
   if (v.dragging >= 0 && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
     out.push_back(PlaceMarker{c, v.dragging, mx, my, exact});
     v.dragging = -1;
@@ -152,7 +185,7 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
 
 }  // namespace
 
-void draw_cameras(const PanelSnapshot& s, CameraViewState views[2],
+void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& controls,
                   std::vector<PanelCommand>& out) {
   if (!s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size())) {
     ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view (Shift: exactly)",
@@ -173,10 +206,23 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2],
     ImGui::SameLine();
   }
   if (ImGui::SmallButton("Clear markers")) out.push_back(ClearMarkers{});
+  ImGui::SameLine();
+  if (ImGui::Checkbox("labels", &views[0].show_labels)) views[1].show_labels = views[0].show_labels;
+  ImGui::SameLine();
+  if (views[0].zoom > 1 || views[1].zoom > 1) {
+    if (ImGui::SmallButton("Whole pictures")) {
+      for (int c = 0; c < 2; ++c) views[c].zoom = 1, views[c].x0 = views[c].y0 = 0;
+    }
+    mark_control(controls, "Whole pictures");
+  } else {
+    ImGui::TextDisabled("wheel: zoom, right button: drag");
+  }
+  // Always a line, so that the views do not move when the measure starts.
   if (s.measured_valid) {
-    ImGui::SameLine();
     ImGui::Text("measured v1 %.1f  v2 %.1f  v3 %.1f  v4 %.1f mm", s.measured_lips[0],
                 s.measured_lips[1], s.measured_lips[2], s.measured_lips[3]);
+  } else {
+    ImGui::TextDisabled("measured lips: once every marker is placed in both views");
   }
   const float w = (ImGui::GetContentRegionAvail().x - 10) / 2;
   view(0, s, views[0], w, out);

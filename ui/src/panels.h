@@ -14,9 +14,13 @@ struct CameraViewState {
   uint64_t uploaded_version = UINT64_MAX;
   int tex_w = 0, tex_h = 0;
   ScreenRect rect;
-  float scale = 1;
+  float scale = 1;          // screen pixels per image pixel, zoom included
+  float zoom = 1;           // 1: the whole picture; the wheel zooms in up to 8 times
+  float x0 = 0, y0 = 0;     // the image pixel at the view's top left corner
+  bool panning = false;     // the right button drags the picture
   int dragging = -1;        // marker being dragged
   bool show_truth = false;  // the simulated rig's true marker centres, as crosses
+  bool show_labels = true;  // each marker's feature point and confidence
 };
 
 // What the operator typed into the calibration form.
@@ -48,7 +52,8 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
                       std::vector<PanelCommand>& out);
 void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out);
-void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], std::vector<PanelCommand>& out);
+void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& controls,
+                  std::vector<PanelCommand>& out);
 void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 // Leaves `face` for the application to draw the face in; drags orbit it.
 void draw_face(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out);

@@ -19,6 +19,15 @@ struct ScreenRect {
   float x = 0, y = 0, w = 0, h = 0;
 };
 
+// Where a camera view was drawn and which part of the picture it shows: image
+// pixel (x, y) is at screen (rect.x + (x - image_x0) * scale, rect.y + (y -
+// image_y0) * scale). Zoomed out fully, image_x0 = image_y0 = 0.
+struct ViewPlacement {
+  ScreenRect rect;
+  float scale = 1;  // screen pixels per image pixel
+  float image_x0 = 0, image_y0 = 0;
+};
+
 class OperatorPanel {
  public:
   OperatorPanel();
@@ -27,10 +36,9 @@ class OperatorPanel {
   OperatorPanel& operator=(const OperatorPanel&) = delete;
 
   void draw(const PanelSnapshot& snapshot, std::vector<PanelCommand>& commands);
-  // Where camera `c`'s picture was drawn last frame (screen pixels), and its
-  // scale (screen pixels per image pixel): for tools and tests that click.
-  ScreenRect view_rect(int c) const;
-  float view_scale(int c) const;
+  // Where camera `c`'s picture was drawn last frame and what part of it
+  // showed: for tools and tests that click.
+  ViewPlacement view(int c) const;
   // The rectangle left for the face last frame (screen pixels; empty when hidden).
   ScreenRect face_rect() const;
   // Where the controls that tools and tests press were drawn last frame, by
