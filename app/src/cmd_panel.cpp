@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "assets.h"
+#include "capture/sentence_script.h"
 #include "commands.h"
 #include "panel_app.h"
 
@@ -33,6 +34,14 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_option("--audio-out", o.live.audio_out,
                 "ALSA device the live demo plays the speech on, delayed to match the face")
       ->capture_default_str();
+  c->add_option("--script", o.live.script,
+                "Sentences to record, one a line, '#' for comments (default: the paper's five "
+                "TIMIT sentences, Table 1); the simulated speaker says them too")
+      ->check(CLI::ExistingFile);
+  c->add_option("--repetitions", o.live.repetitions,
+                "Takes of each sentence, in random order (§4: 5)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   c->add_option("--state", o.state_file,
                 "Write the panel's state as JSON here, ten times a second");
   c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));
@@ -45,6 +54,8 @@ void settle(PanelAppOptions& o, const std::filesystem::path& default_session) {
     o.live.microphone = "virtual";
   }
   if (o.live.session_dir.empty()) o.live.session_dir = default_session;
+  // A script that holds no sentence is refused before any window opens.
+  if (!o.live.script.empty()) capture::read_sentence_script(o.live.script);
   o.height = o.width * 9 / 16;
 }
 

@@ -56,10 +56,15 @@ LiveSession::LiveSession(const LiveOptions& options)
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (e.path().filename().string().rfind("left", 0) == 0) ++chessboard_pairs_;
   }
-  script_ = capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"));
-  // §4: the sentences repeated five times, in a new random order each time.
+  script_ = capture::read_sentence_script(
+      options_.script.empty() ? asset_path("scripts/paper_timit5.txt") : options_.script);
+  if (options_.repetitions < 1 || options_.repetitions > 100)
+    throw std::invalid_argument("repetitions must be 1 to 100, not " +
+                                std::to_string(options_.repetitions));
+  // §4: the sentences repeated five times, in a new random order each time
+  // (the same order in every run, so that a session goes on where it stopped).
   std::mt19937 rng(7);
-  for (int r = 1; r <= 5; ++r) {
+  for (int r = 1; r <= options_.repetitions; ++r) {
     std::vector<int> order(script_.size());
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
@@ -71,6 +76,10 @@ LiveSession::LiveSession(const LiveOptions& options)
     message_ = devices_.rig ? "The simulated rig: two virtual cameras and the simulated speaker."
                             : "Devices started.";
     refresh_takes();
+    {
+      std::lock_guard lock(mutex_);
+      schedule_position_ = next_unrecorded(0);  // a session goes on where it stopped
+    }
     playback_thread_ = std::thread([this] { playback_loop(); });
   } catch (...) {  // the workers run already: they stop before the members go
     close_capture();

@@ -45,6 +45,8 @@ struct LiveOptions {
   bool pace_microphone = false;
   bool causal = false;                // live lip-sync without look-ahead from the start
   std::string audio_out = "default";  // the ALSA device the delayed speech plays on
+  std::filesystem::path script;       // sentences to record (empty: the paper's five, Table 1)
+  int repetitions = 5;                // §4: each sentence five times, in random order
 };
 
 class LiveSession {
@@ -113,6 +115,11 @@ class LiveSession {
   // calibration.yml, or an uncalibrated placeholder.
   void choose_calibration();
   std::filesystem::path next_take_dir(int sentence, int repetition);
+  // Whether schedule entry `i` has a complete take of this speaker in the
+  // session, and the first entry from `from` on (round the end) that has not:
+  // `from` itself when all have. mutex_ held.
+  bool recorded(int i) const;
+  int next_unrecorded(int from) const;
   void write_take_init(const std::filesystem::path& take);
 
   LiveOptions options_;  // its devices: the ones chosen last (guarded by mutex_)

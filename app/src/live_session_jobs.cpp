@@ -1,4 +1,5 @@
 // LiveSession's long jobs, run one at a time on the job thread.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <thread>
@@ -132,13 +133,33 @@ void LiveSession::record_take() {
   const std::string status = capture->stop_recording();
   calibration_.save(dir / "calibration.yml");
   write_take_init(dir);
-  {
-    std::lock_guard lock(mutex_);
-    scripted_recording_ = false;
-    message_ = dir.filename().string() + ": " + status;
-    if (schedule_position_ + 1 < static_cast<int>(schedule_.size())) ++schedule_position_;
-  }
   refresh_takes();
+  std::lock_guard lock(mutex_);
+  scripted_recording_ = false;
+  message_ = dir.filename().string() + ": " + status;
+  if (status != "complete") {  // the prompt stays, to be recorded again
+    message_ += "; Record to take it again, or > to go on";
+    return;
+  }
+  const int n = static_cast<int>(schedule_.size());
+  schedule_position_ = next_unrecorded((schedule_position_ + 1) % n);
+  if (recorded(schedule_position_))
+    message_ += "; all " + std::to_string(n) + " takes of the script are recorded";
+}
+
+bool LiveSession::recorded(int i) const {
+  const auto& [sentence, repetition] = schedule_[static_cast<size_t>(i)];
+  return std::any_of(takes_.begin(), takes_.end(), [&](const ui::TakeLine& t) {
+    return t.status == "complete" && t.speaker == speaker_ && t.repetition == repetition &&
+           t.sentence == script_[static_cast<size_t>(sentence)];
+  });
+}
+
+int LiveSession::next_unrecorded(int from) const {
+  const int n = static_cast<int>(schedule_.size());
+  for (int k = 0; k < n; ++k)
+    if (!recorded((from + k) % n)) return (from + k) % n;
+  return from;
 }
 
 void LiveSession::scan_devices() {
@@ -164,6 +185,7 @@ void LiveSession::refresh_takes() {
       l.dir = e.path().string();
       try {
         const capture::TakeSummary s = capture::TakeReader(e.path()).summarize();
+        l.speaker = s.info.speaker;
         l.sentence = s.info.sentence;
         l.repetition = s.info.repetition;
         l.status = s.info.status;

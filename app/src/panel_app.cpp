@@ -95,8 +95,19 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
         {{"id", c.id}, {"running", c.running}, {"fps", c.fps}, {"frames", c.frames}});
   j["takes"] = nlohmann::json::array();
   for (const auto& t : s.takes)
-    j["takes"].push_back(
-        {{"id", t.id}, {"status", t.status}, {"frames", t.frames}, {"tracked", t.tracked}});
+    j["takes"].push_back({{"id", t.id},
+                          {"speaker", t.speaker},
+                          {"sentence", t.sentence},
+                          {"repetition", t.repetition},
+                          {"status", t.status},
+                          {"frames", t.frames},
+                          {"tracked", t.tracked}});
+  j["script"] = {{"sentences", s.script},
+                 {"takes", s.schedule.size()},
+                 {"position", s.schedule_position},
+                 {"prompt", s.prompt},
+                 {"prompt_recorded", s.prompt_recorded},
+                 {"recorded", s.schedule_recorded}};
   const std::string tmp = path + ".tmp";
   std::ofstream(tmp) << j.dump(2) << '\n';
   std::filesystem::rename(tmp, path);

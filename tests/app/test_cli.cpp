@@ -49,6 +49,13 @@ TEST(Cli, BadArgumentsFailWithAMessage) {
   r = run_command(sf() + " train /tmp --out /tmp/m.model --causal --f0-window centred");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.out.find("leave out --f0-window centred"), std::string::npos) << r.out;
+  r = run_command(sf() + " panel --script /nonexistent-script.txt");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("File does not exist: /nonexistent-script.txt"), std::string::npos) << r.out;
+  r = run_command(sf() + " panel --repetitions 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--repetitions: Value 0 not in range 1 to 100"), std::string::npos)
+      << r.out;
   r = run_command(sf() + " features x.wav --kind mfcc --out y.csv");
   EXPECT_NE(r.exit_code, 0);
   const auto dir = test::fresh_temp_dir("cli-badmodel");
@@ -58,6 +65,13 @@ TEST(Cli, BadArgumentsFailWithAMessage) {
                   (dir / "a.wav").string() + " --out " + (dir / "o.csv").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("not a speechface model file"), std::string::npos) << r.out;
+  std::ofstream(dir / "empty_script.txt") << "# nothing to say\n";
+  r = run_command(sf() + " panel --script " + (dir / "empty_script.txt").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("speechface: error: " + (dir / "empty_script.txt").string() +
+                       ": the script holds no sentence"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(Cli, OfflinePipelineEndToEnd) {

@@ -34,6 +34,11 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
                 s.schedule[static_cast<size_t>(std::min<int>(
                                s.schedule_position, static_cast<int>(s.schedule.size()) - 1))]
                     .second);
+    ImGui::Text("%d of %zu recorded", s.schedule_recorded, s.schedule.size());
+    if (s.prompt_recorded) {
+      ImGui::SameLine();
+      ImGui::TextColored({1, 0.75f, 0.3f, 1}, "this one too: Record takes it again");
+    }
   }
   if (ImGui::Button(s.neutral_captured ? "Neutral face: captured (again)" : "Capture neutral face"))
     out.push_back(CaptureNeutral{});

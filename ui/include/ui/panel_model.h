@@ -44,7 +44,7 @@ struct CameraImage {
 };
 
 struct TakeLine {
-  std::string id, sentence, status, dir;
+  std::string id, speaker, sentence, status, dir;
   int repetition = 0;
   int64_t frames[2] = {0, 0};
   int64_t missing = 0;
@@ -87,6 +87,8 @@ struct PanelSnapshot {
   std::vector<std::pair<int, int>> schedule;  // (sentence, repetition) in the order to record
   int schedule_position = 0;
   std::string prompt;
+  bool prompt_recorded = false;  // this speaker has a complete take of the prompt already
+  int schedule_recorded = 0;     // schedule entries with a complete take
   bool recording = false;
   double recording_s = 0;
   std::string recording_error;

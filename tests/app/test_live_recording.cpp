@@ -1,0 +1,122 @@
+// The Recording tab through the live session: the operator's own script,
+// recorded take by take in its random order, and a session that goes on
+// where it stopped when the panel is opened again.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "live_session_waits.h"
+
+namespace speechface {
+namespace {
+
+using namespace std::chrono_literals;
+
+using test::quiet_simulated_rig;
+using test::wait_for;
+
+std::filesystem::path write_script(const std::filesystem::path& dir, const std::string& text) {
+  const auto f = dir / "script.txt";
+  std::ofstream(f) << text;
+  return f;
+}
+
+std::string thrown_by(const app::LiveOptions& o) {
+  try {
+    app::LiveSession session(o);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LiveRecording, TheOperatorsScriptIsRecordedInTurnAndASessionGoesOnWhereItStopped) {
+  app::LiveOptions o = quiet_simulated_rig("live-script");
+  o.script = write_script(o.session_dir, "# two short ones\nYes, please.\n\nNo, thank you.\n");
+  o.repetitions = 2;
+  const std::vector<std::string> sentences{"Yes, please.", "No, thank you."};
+  ui::PanelSnapshot snap;
+  std::pair<int, int> first, second;
+  {
+    app::LiveSession session(o);
+    session.snapshot(snap);
+    EXPECT_EQ(snap.script, sentences);
+    // Each sentence twice, the first repetition of both before the second.
+    ASSERT_EQ(snap.schedule.size(), 4u);
+    std::map<std::pair<int, int>, int> seen;
+    for (const auto& e : snap.schedule) ++seen[e];
+    EXPECT_EQ(seen, (std::map<std::pair<int, int>, int>{
+                        {{0, 1}, 1}, {{1, 1}, 1}, {{0, 2}, 1}, {{1, 2}, 1}}));
+    EXPECT_EQ(snap.schedule[0].second, 1);
+    EXPECT_EQ(snap.schedule[1].second, 1);
+    EXPECT_EQ(snap.schedule_position, 0);
+    EXPECT_EQ(snap.schedule_recorded, 0);
+    EXPECT_FALSE(snap.prompt_recorded);
+    first = snap.schedule[0];
+    second = snap.schedule[1];
+    EXPECT_EQ(snap.prompt, sentences[static_cast<size_t>(first.first)]);
+
+    // The simulated speaker says the operator's sentences: the take is the prompt.
+    session.handle(ui::StartRecording{});
+    snap = wait_for(
+        session, [](const ui::PanelSnapshot& s) { return s.takes.size() == 1 && s.job.empty(); },
+        90s);
+    ASSERT_EQ(snap.takes.size(), 1u) << snap.message;
+    EXPECT_EQ(snap.takes[0].status, "complete") << snap.message;
+    EXPECT_EQ(snap.takes[0].sentence, sentences[static_cast<size_t>(first.first)]);
+    EXPECT_EQ(snap.takes[0].repetition, 1);
+    EXPECT_EQ(snap.takes[0].speaker, "speaker");
+    EXPECT_GT(snap.takes[0].frames[0], 30);
+    EXPECT_EQ(snap.schedule_position, 1);
+    EXPECT_EQ(snap.prompt, sentences[static_cast<size_t>(second.first)]);
+    EXPECT_EQ(snap.schedule_recorded, 1);
+    EXPECT_FALSE(snap.prompt_recorded);
+  }
+
+  // The panel opened again on the session: the next take to record is the
+  // one after the take made, and the take made is known as recorded.
+  {
+    app::LiveSession session(o);
+    session.snapshot(snap);
+    EXPECT_EQ(snap.schedule[0], first);  // the same order in every run
+    EXPECT_EQ(snap.schedule_position, 1);
+    EXPECT_EQ(snap.schedule_recorded, 1);
+    EXPECT_EQ(snap.takes.size(), 1u);
+    session.handle(ui::SkipPrompt{-1});
+    session.snapshot(snap);
+    EXPECT_EQ(snap.schedule_position, 0);
+    EXPECT_TRUE(snap.prompt_recorded);
+    // Another speaker starts the script from its first take.
+    session.handle(ui::SkipPrompt{2});
+    session.handle(ui::SetSpeaker{"Ann"});
+    session.snapshot(snap);
+    EXPECT_EQ(snap.schedule_position, 0);
+    EXPECT_EQ(snap.schedule_recorded, 0);
+    EXPECT_FALSE(snap.prompt_recorded);
+  }
+}
+
+TEST(LiveRecording, AScriptThatCannotBeUsedIsRefusedWithTheReason) {
+  app::LiveOptions o = quiet_simulated_rig("live-bad-script");
+  o.script = o.session_dir / "no_such_script.txt";
+  std::string why = thrown_by(o);
+  EXPECT_NE(why.find("no_such_script.txt"), std::string::npos) << why;
+
+  o.script = write_script(o.session_dir, "# only a comment\n\n");
+  why = thrown_by(o);
+  EXPECT_NE(why.find("script.txt"), std::string::npos) << why;
+  EXPECT_NE(why.find("no sentence"), std::string::npos) << why;
+
+  o.script = write_script(o.session_dir, "Yes.\n");
+  o.repetitions = 0;
+  why = thrown_by(o);
+  EXPECT_EQ(why, "repetitions must be 1 to 100, not 0");
+}
+
+}  // namespace
+}  // namespace speechface
