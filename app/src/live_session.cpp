@@ -71,6 +71,7 @@ LiveSession::LiveSession(const LiveOptions& options)
     for (int i : order) schedule_.emplace_back(i, r);
   }
   speaker_ = options_.speaker;
+  load_left_out();
   open_capture({options_.cameras, options_.microphone, options_.frame_rate});
   try {
     message_ = devices_.rig ? "The simulated rig: two virtual cameras and the simulated speaker."

@@ -99,6 +99,9 @@ class LiveSession {
                             int inner_rows);
   void calibrate(const ui::RunCalibration& board);
   void refresh_takes();
+  // The Model tab's takes left out, kept in the session as left_out_takes.txt.
+  void load_left_out();
+  void save_left_out() const;  // mutex_ held
   void scan_devices();
   // Devices (live_session_devices.cpp).
   // Opens and starts these devices with the vision and audio workers on them;
@@ -179,6 +182,7 @@ class LiveSession {
   bool scripted_recording_ = false;
   std::chrono::steady_clock::time_point recording_started_;
   std::vector<ui::TakeLine> takes_;
+  std::set<std::string> left_out_;  // takes not to track, train on or evaluate (Model tab)
   int chessboard_pairs_ = 0;
   // jobs
   std::string job_log_, message_;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <thread>
 
 #include "assets.h"
@@ -206,13 +207,30 @@ void LiveSession::refresh_takes() {
   takes_ = lines;
 }
 
+void LiveSession::load_left_out() {
+  std::ifstream in(options_.session_dir / "left_out_takes.txt");
+  std::set<std::string> ids;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') ids.insert(line);
+  std::lock_guard lock(mutex_);
+  left_out_ = ids;
+}
+
+void LiveSession::save_left_out() const {
+  const auto path = options_.session_dir / "left_out_takes.txt";
+  std::ofstream out(path);
+  out << "# takes the Model tab leaves out of tracking, training and evaluating\n";
+  for (const auto& id : left_out_) out << id << '\n';
+  if (!out) throw std::runtime_error(path.string() + ": cannot save the takes left out");
+}
+
 void LiveSession::track_takes() {
   refresh_takes();
   std::vector<ui::TakeLine> todo;
   {
     std::lock_guard lock(mutex_);
     for (const auto& t : takes_) {
-      if (!t.tracked && t.status == "complete") todo.push_back(t);
+      if (!t.tracked && t.status == "complete" && !left_out_.count(t.id)) todo.push_back(t);
     }
   }
   const auto corpus = options_.session_dir / "corpus";
@@ -232,7 +250,7 @@ void LiveSession::track_takes() {
     if (!s.lost.empty()) log(t.id + ": " + s.lost.front());
   }
   refresh_takes();
-  log(todo.empty() ? "no new complete takes to track"
+  log(todo.empty() ? "no new complete takes to track (of those chosen)"
                    : "tracked " + std::to_string(todo.size()) + " takes into " + corpus.string());
 }
 
@@ -240,17 +258,28 @@ void LiveSession::train() {
   const auto corpus = options_.session_dir / "corpus";
   if (!std::filesystem::exists(corpus / "takes.csv"))
     throw std::runtime_error("no corpus yet: record and track takes first");
-  const LipSyncModels m = train_lip_sync_models(corpus, options_.session_dir / "models");
+  std::set<std::string> left_out;
+  {
+    std::lock_guard lock(mutex_);
+    left_out = left_out_;
+  }
+  const LipSyncModels m = train_lip_sync_models(corpus, options_.session_dir / "models", left_out);
   set_models(m.paper, m.causal, m.summary);
   log("trained on the session's takes; the live lip-sync uses the new model");
 }
 
 void LiveSession::evaluate() {
   std::filesystem::path corpus = options_.session_dir / "corpus";
-  if (!std::filesystem::exists(corpus / "takes.csv")) corpus = cache_dir() / "demo" / "corpus";
+  std::set<std::string> left_out;  // the session's own takes left out, if it has a corpus
+  if (!std::filesystem::exists(corpus / "takes.csv")) {
+    corpus = cache_dir() / "demo" / "corpus";
+  } else {
+    std::lock_guard lock(mutex_);
+    left_out = left_out_;
+  }
   // The paper's mode and the causal one, each with its own features: what
   // going without look-ahead costs.
-  const audio::Corpus c = audio::open_corpus(corpus);
+  const audio::Corpus c = open_chosen_corpus(corpus, left_out);
   const audio::ModelSettings paper;
   log("evaluating the paper's mode on " + corpus.string());
   const audio::Evaluation ev = evaluate_corpus(c, paper, false).front().evaluation;

@@ -114,6 +114,7 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   s.recording_error = st.recording_error;
   s.neutral_captured = neutral_captured_;
   s.takes = takes_;
+  for (auto& t : s.takes) t.chosen = !left_out_.count(t.id);
   s.chessboard_pairs = chessboard_pairs_;
   s.calibration_summary = calibration_summary_;
   s.chessboard_held = devices_.sim_chessboard && devices_.sim_chessboard->load();
@@ -241,6 +242,21 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           },
           [&](const ui::TrackTakes&) { post_job("tracking takes", [this] { track_takes(); }); },
           [&](const ui::TrainModel&) { post_job("training", [this] { train(); }); },
+          [&](const ui::ChooseTakes& c) {
+            std::lock_guard lock(mutex_);
+            for (const auto& id : c.ids) {
+              if (c.chosen) {
+                left_out_.erase(id);
+              } else {
+                left_out_.insert(id);
+              }
+            }
+            try {
+              save_left_out();
+            } catch (const std::exception& e) {
+              message_ = e.what();
+            }
+          },
           [&](const ui::EvaluateModel&) { post_job("evaluating", [this] { evaluate(); }); },
           [&](const ui::UseDemoModel&) {
             post_job("building the demo model", [this] { make_demo_model(); });

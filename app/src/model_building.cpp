@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "assets.h"
@@ -25,10 +26,28 @@ bool up_to_date(const std::filesystem::path& model, const std::filesystem::path&
 
 }  // namespace
 
+audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
+                                 const std::set<std::string>& left_out) {
+  audio::Corpus corpus = audio::open_corpus(dir);
+  std::erase_if(corpus.takes, [&](const audio::CorpusTake& t) { return left_out.count(t.id) > 0; });
+  if (corpus.takes.empty())
+    throw std::runtime_error("every take of " + dir.string() +
+                             " is left out: choose some in the Model tab");
+  return corpus;
+}
+
 LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
-                                    const std::filesystem::path& model_dir) {
+                                    const std::filesystem::path& model_dir,
+                                    const std::set<std::string>& left_out) {
   std::filesystem::create_directories(model_dir);
-  const audio::Corpus corpus = audio::open_corpus(corpus_dir);
+  const size_t all = audio::open_corpus(corpus_dir).takes.size();
+  const audio::Corpus corpus = open_chosen_corpus(corpus_dir, left_out);
+  // The takes the saved models were trained on: they are used again only for the same takes.
+  std::string ids;
+  for (const auto& t : corpus.takes) ids += t.id + "\n";
+  const auto ids_path = model_dir / "takes.txt";
+  std::string saved_ids;
+  if (std::ifstream in(ids_path); in) saved_ids.assign(std::istreambuf_iterator<char>(in), {});
   LipSyncModels out;
   for (bool causal : {false, true}) {
     const auto path = model_dir / (causal ? "causal.model" : "paper.model");
@@ -36,7 +55,7 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
         causal ? audio::causal_settings(audio::ModelSettings{}) : audio::ModelSettings{};
     audio::Model model;
     bool current = false;  // a model file newer than the corpus, with these settings
-    if (up_to_date(path, corpus_dir)) {
+    if (saved_ids == ids && up_to_date(path, corpus_dir)) {
       model = audio::load_model(path);
       current = model.settings.describe() == s.describe();
     }
@@ -51,9 +70,13 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
     auto p = std::make_shared<const audio::Predictor>(std::move(model));
     (causal ? out.causal : out.paper) = p;
   }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "model: %zu takes, %zu table rows, %s and a causal twin (%s)",
-                corpus.takes.size(), out.paper->model().inputs.rows,
+  if (saved_ids != ids) std::ofstream(ids_path) << ids;
+  const std::string left = corpus.takes.size() < all
+                               ? " (" + std::to_string(all - corpus.takes.size()) + " left out)"
+                               : "";
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "model: %zu takes%s, %zu table rows, %s and a causal twin (%s)",
+                corpus.takes.size(), left.c_str(), out.paper->model().inputs.rows,
                 out.paper->model().settings.describe().c_str(), model_dir.c_str());
   out.summary = buf;
   return out;

@@ -5,8 +5,10 @@
 
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 
+#include "audio/corpus.h"
 #include "audio/model.h"
 
 namespace speechface::app {
@@ -17,8 +19,14 @@ struct LipSyncModels {
   std::string summary;
 };
 
+// Takes whose id is in `left_out` are not trained on. Throws when none is left.
 LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus,
-                                    const std::filesystem::path& model_dir);
+                                    const std::filesystem::path& model_dir,
+                                    const std::set<std::string>& left_out = {});
+
+// The corpus without the takes left out; throws, saying what to do, when none is left.
+audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
+                                 const std::set<std::string>& left_out);
 
 // The demo corpus of the simulated speaker, made in `dir` (a cache: its old
 // contents go) when missing or made by another version of the speaker.

@@ -101,7 +101,8 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
                           {"repetition", t.repetition},
                           {"status", t.status},
                           {"frames", t.frames},
-                          {"tracked", t.tracked}});
+                          {"tracked", t.tracked},
+                          {"chosen", t.chosen}});
   j["script"] = {{"sentences", s.script},
                  {"takes", s.schedule.size()},
                  {"position", s.schedule_position},

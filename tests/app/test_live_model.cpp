@@ -1,11 +1,16 @@
-// The Model tab's Evaluate through the live session: Table 2 for the paper's
-// mode and the causal one, held out by repetition, on the demo corpus when
-// the session has none of its own.
+// The Model tab through the live session: Evaluate gives Table 2 for the
+// paper's mode and the causal one, held out by repetition, on the demo corpus
+// when the session has none of its own; takes the operator leaves out are
+// neither trained on nor evaluated.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 
 #include "live_session_waits.h"
+#include "synthetic_corpus.h"
 
 namespace speechface {
 namespace {
@@ -33,6 +38,89 @@ TEST(LiveModel, EvaluateScoresThePapersModeAndTheCausalOne) {
   RecordProperty("causal_rho", std::to_string(mean.causal_rho));
   std::printf("held out: paper rho %.3f eps %.3f, causal rho %.3f eps %.3f\n", mean.rho, mean.eps,
               mean.causal_rho, mean.causal_eps);
+}
+
+// Frames held out in the last evaluation, as its log line says.
+int held_out_frames(const ui::PanelSnapshot& s) {
+  int frames = -1;
+  const auto colon = s.job_log.rfind(": ");
+  if (colon == std::string::npos ||
+      std::sscanf(s.job_log.c_str() + colon + 2, "%d held-out frames", &frames) != 1)
+    ADD_FAILURE() << "no frame count in \"" << s.job_log << "\"";
+  return frames;
+}
+
+bool idle(const ui::PanelSnapshot& s) {
+  return s.job.empty();
+}
+
+std::string file_text(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
+  app::LiveOptions o = test::quiet_simulated_rig("live-choose");
+  test::SyntheticCorpusOptions corpus;  // 3 sentences x 3 repetitions, all as long
+  corpus.seconds = 2;
+  test::write_synthetic_corpus(o.session_dir / "corpus", corpus);
+  int all_frames = 0;
+  {
+    app::LiveSession session(o);
+    session.handle(ui::EvaluateModel{});  // after the demo model, in the job queue
+    ui::PanelSnapshot snap = test::wait_for(
+        session, [](const ui::PanelSnapshot& s) { return !s.scores.empty() && idle(s); }, 600s);
+    ASSERT_FALSE(snap.scores.empty()) << snap.job_log;
+    all_frames = held_out_frames(snap);
+    ASSERT_GT(all_frames, 9 * 100) << snap.job_log;
+
+    session.handle(ui::ChooseTakes{{"s1_r1"}, false});
+    EXPECT_NE(file_text(o.session_dir / "left_out_takes.txt").find("\ns1_r1\n"), std::string::npos);
+    session.handle(ui::TrainModel{});
+    snap = test::wait_for(
+        session,
+        [](const ui::PanelSnapshot& s) {
+          return idle(s) && s.model_summary.rfind("model: ", 0) == 0;
+        },
+        120s);
+    EXPECT_EQ(snap.model_summary.find("model: 8 takes (1 left out)"), 0u) << snap.model_summary;
+    session.handle(ui::EvaluateModel{});
+    snap = test::wait_for(
+        session,
+        [](const ui::PanelSnapshot& s) { return idle(s) && s.job_log.rfind("evaluated", 0) == 0; },
+        120s);
+    EXPECT_EQ(held_out_frames(snap) * 9, all_frames * 8) << snap.job_log;  // one take of nine fewer
+  }
+  // The choice stays with the session.
+  {
+    app::LiveSession session(o);
+    session.handle(ui::TrainModel{});
+    ui::PanelSnapshot snap = test::wait_for(
+        session,
+        [](const ui::PanelSnapshot& s) {
+          return idle(s) && s.model_summary.rfind("model: ", 0) == 0;
+        },
+        600s);
+    EXPECT_EQ(snap.model_summary.find("model: 8 takes (1 left out)"), 0u) << snap.model_summary;
+    // Every take left out: training says what to do, and the model stays.
+    std::vector<std::string> every;
+    for (int s = 1; s <= 3; ++s)
+      for (int r = 1; r <= 3; ++r)
+        every.push_back("s" + std::to_string(s) + "_r" + std::to_string(r));
+    session.handle(ui::ChooseTakes{every, false});
+    session.handle(ui::TrainModel{});
+    snap = test::wait_for(
+        session,
+        [](const ui::PanelSnapshot& s) {
+          return idle(s) && s.job_log.find("failed") != std::string::npos;
+        },
+        60s);
+    EXPECT_NE(snap.job_log.find("is left out: choose some in the Model tab"), std::string::npos)
+        << snap.job_log;
+    EXPECT_EQ(snap.model_summary.find("model: 8 takes (1 left out)"), 0u) << snap.model_summary;
+    session.handle(ui::ChooseTakes{every, true});
+  }
+  EXPECT_EQ(file_text(o.session_dir / "left_out_takes.txt").find("_r"), std::string::npos);
 }
 
 }  // namespace

@@ -125,8 +125,48 @@ void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
   ImGui::TextWrapped("%s", s.calibration_summary.c_str());
 }
 
+// The takes to track, train on and evaluate, each ticked or not.
+void choose_takes(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+  size_t chosen = 0;
+  for (const auto& t : s.takes) chosen += t.chosen;
+  ImGui::Text("Takes to use: %zu of %zu", chosen, s.takes.size());
+  if (chosen < s.takes.size()) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("use all")) {
+      ChooseTakes all{{}, true};
+      for (const auto& t : s.takes) all.ids.push_back(t.id);
+      out.push_back(all);
+    }
+  }
+  if (s.takes.empty()) {
+    ImGui::TextDisabled("none recorded yet (Recording tab)");
+    return;
+  }
+  if (ImGui::BeginTable("chosen takes", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY,
+                        {0, 180})) {
+    ImGui::TableSetupColumn("take");
+    ImGui::TableSetupColumn("status");
+    ImGui::TableSetupColumn("tracked");
+    ImGui::TableHeadersRow();
+    for (const auto& t : s.takes) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      bool on = t.chosen;
+      if (ImGui::Checkbox(t.id.c_str(), &on)) out.push_back(ChooseTakes{{t.id}, on});
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s (repetition %d)", t.sentence.c_str(), t.repetition);
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", t.status.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", t.tracked ? "yes" : "");
+    }
+    ImGui::EndTable();
+  }
+}
+
 void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   ImGui::TextWrapped("%s", s.model_summary.c_str());
+  choose_takes(s, out);
   const bool busy = !s.job.empty();
   ImGui::BeginDisabled(busy);
   if (ImGui::Button("Track takes")) out.push_back(TrackTakes{});

@@ -50,6 +50,7 @@ struct TakeLine {
   int64_t missing = 0;
   int64_t audio_gaps = 0;
   bool tracked = false;
+  bool chosen = true;  // for tracking, training and evaluating (Model tab)
 };
 
 struct ScoreLine {  // one row of Table 2, for the paper's mode and the causal one
@@ -154,6 +155,12 @@ struct UseSimulatedCalibration {};
 struct HoldUpChessboard {  // simulated rig: the operator holds the board before the face
   bool on;
 };
+// The Model tab's choice of takes: those left out are not tracked, trained on
+// or evaluated.
+struct ChooseTakes {
+  std::vector<std::string> ids;
+  bool chosen = true;
+};
 struct TrackTakes {};
 struct TrainModel {};
 struct EvaluateModel {};
@@ -191,6 +198,6 @@ using PanelCommand =
                  StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
                  UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
                  UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace, RescanDevices,
-                 SetExposureGain, UseDevices, SetDevicesRunning>;
+                 SetExposureGain, UseDevices, SetDevicesRunning, ChooseTakes>;
 
 }  // namespace speechface::ui
