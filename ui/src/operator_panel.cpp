@@ -69,7 +69,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
   if (ImGui::Begin("Session", nullptr, fixed)) {
     ImGui::TextColored({0.6f, 0.8f, 1.0f, 1.0f}, "speechface%s",
                        s.simulated ? "  (simulated rig)" : "");
-    ImGui::Text("%s", s.message.c_str());
+    ImGui::TextWrapped("%s", s.message.c_str());
     ImGui::Separator();
     if (ImGui::BeginTabBar("tabs")) {
       // Each tab's button is marked, whether its page is the one open or not.

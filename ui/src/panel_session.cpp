@@ -57,7 +57,10 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
     ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%s", s.recording_error.c_str());
   ImGui::Separator();
   ImGui::Text("Takes (%zu)", s.takes.size());
-  if (ImGui::BeginTable("takes", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY, {0, 260})) {
+  if (ImGui::BeginTable(
+          "takes", 4,
+          ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp,
+          {0, 260})) {
     ImGui::TableSetupColumn("take");
     ImGui::TableSetupColumn("status");
     ImGui::TableSetupColumn("frames");
@@ -142,8 +145,10 @@ void choose_takes(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
     ImGui::TextDisabled("none recorded yet (Recording tab)");
     return;
   }
-  if (ImGui::BeginTable("chosen takes", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY,
-                        {0, 180})) {
+  if (ImGui::BeginTable(
+          "chosen takes", 3,
+          ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp,
+          {0, 180})) {
     ImGui::TableSetupColumn("take");
     ImGui::TableSetupColumn("status");
     ImGui::TableSetupColumn("tracked");
