@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "corpus_evaluation.h"
 #include "evaluation_report.h"
+#include "model_building.h"
 #include "model_options.h"
 #include "trajectory_plot.h"
 
@@ -23,11 +24,13 @@ struct EvaluateArgs {
   std::string json;
   std::string plot;
   bool compare = false;
+  std::vector<std::string> leave_out;
 };
 
 void run_evaluate(const EvaluateArgs& a) {
   const audio::ModelSettings settings = a.model.settings();
-  const audio::Corpus corpus = audio::open_corpus(a.corpus);
+  const audio::Corpus corpus =
+      open_chosen_corpus(a.corpus, {a.leave_out.begin(), a.leave_out.end()}, true);
   const std::vector<LabelledEvaluation> results = evaluate_corpus(corpus, settings, a.compare);
   print_table(stdout, results);
 
@@ -74,6 +77,10 @@ void register_evaluate(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--json", args->json, "Write the scores as JSON");
   c->add_option("--plot", args->plot, "Draw predicted against true trajectories (PNG, Figure 3)");
+  c->add_option(
+      "--leave-out", args->leave_out,
+      "Takes (ids in takes.csv) neither trained on nor held out, as the panel's Model tab "
+      "leaves them out");
   c->add_flag("--compare", args->compare,
               "Side by side: PCBF and LPC, each with the delay line and without (context 0)");
   c->callback([args] { run_evaluate(*args); });

@@ -7,6 +7,7 @@
 #include "audio/corpus.h"
 #include "audio/model_file.h"
 #include "commands.h"
+#include "model_building.h"
 #include "model_options.h"
 
 namespace speechface::app {
@@ -16,11 +17,13 @@ struct TrainArgs {
   std::string corpus;
   std::string out;
   ModelOptions model;
+  std::vector<std::string> leave_out;
 };
 
 void run_train(const TrainArgs& a) {
   const audio::ModelSettings settings = a.model.settings();
-  const audio::Corpus corpus = audio::open_corpus(a.corpus);
+  const audio::Corpus corpus =
+      open_chosen_corpus(a.corpus, {a.leave_out.begin(), a.leave_out.end()}, true);
   const std::vector<audio::TakeData> takes = audio::load_corpus(corpus, settings.features);
   std::vector<audio::TrainingTake> train;
   for (const auto& t : takes) train.push_back({t.features, t.targets});
@@ -47,6 +50,9 @@ void register_train(CLI::App& app) {
       ->required();
   c->add_option("--out", args->out, "Model file to write")->required();
   args->model.add_to(*c);
+  c->add_option(
+      "--leave-out", args->leave_out,
+      "Takes (ids in takes.csv) not to train on, as the panel's Model tab leaves them out");
   c->callback([args] { run_train(*args); });
 }
 

@@ -1,5 +1,6 @@
 #include "model_building.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -27,12 +28,18 @@ bool up_to_date(const std::filesystem::path& model, const std::filesystem::path&
 }  // namespace
 
 audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
-                                 const std::set<std::string>& left_out) {
+                                 const std::set<std::string>& left_out, bool named) {
   audio::Corpus corpus = audio::open_corpus(dir);
+  for (const auto& id : left_out) {
+    if (named && std::none_of(corpus.takes.begin(), corpus.takes.end(),
+                              [&](const audio::CorpusTake& t) { return t.id == id; }))
+      throw std::invalid_argument("--leave-out " + id + ": " + dir.string() +
+                                  " has no such take (its takes.csv lists them)");
+  }
   std::erase_if(corpus.takes, [&](const audio::CorpusTake& t) { return left_out.count(t.id) > 0; });
   if (corpus.takes.empty())
     throw std::runtime_error("every take of " + dir.string() +
-                             " is left out: choose some in the Model tab");
+                             " is left out: keep at least one (Model tab, or fewer --leave-out)");
   return corpus;
 }
 

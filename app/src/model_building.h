@@ -24,9 +24,10 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus,
                                     const std::filesystem::path& model_dir,
                                     const std::set<std::string>& left_out = {});
 
-// The corpus without the takes left out; throws, saying what to do, when none is left.
+// The corpus without the takes left out; throws, saying what to do, when none
+// is left, and with `named` (ids the user typed) when one is no take of it.
 audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
-                                 const std::set<std::string>& left_out);
+                                 const std::set<std::string>& left_out, bool named = false);
 
 // The demo corpus of the simulated speaker, made in `dir` (a cache: its old
 // contents go) when missing or made by another version of the speaker.

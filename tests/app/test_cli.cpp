@@ -54,8 +54,7 @@ TEST(Cli, BadArgumentsFailWithAMessage) {
   EXPECT_NE(r.out.find("File does not exist: /nonexistent-script.txt"), std::string::npos) << r.out;
   r = run_command(sf() + " panel --repetitions 0");
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.out.find("--repetitions: Value 0 not in range 1 to 100"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("--repetitions: Value 0 not in range 1 to 100"), std::string::npos) << r.out;
   r = run_command(sf() + " features x.wav --kind mfcc --out y.csv");
   EXPECT_NE(r.exit_code, 0);
   const auto dir = test::fresh_temp_dir("cli-badmodel");
@@ -104,6 +103,20 @@ TEST(Cli, OfflinePipelineEndToEnd) {
   EXPECT_EQ(j["settings"]["context"], 5);
   EXPECT_EQ(j["compare"].size(), 4u);
   EXPECT_TRUE(std::filesystem::file_size(dir / "fig.png") > 1000);
+
+  // Takes left out, as the Model tab leaves them out.
+  r = run_command(sf() + " train " + corpus + " --leave-out s1_r1 s2_r3 --out " +
+                  (dir / "less.model").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find(" on 7 takes"), std::string::npos) << r.out;
+  r = run_command(sf() + " evaluate " + corpus + " --leave-out s1_r1 --json " +
+                  (dir / "less.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir / "less.json"))["frames"].get<int>(), 8 * 180);
+  r = run_command(sf() + " evaluate " + corpus + " --leave-out s9_r1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("--leave-out s9_r1: " + corpus + " has no such take"), std::string::npos)
+      << r.out;
 
   const std::string wav = (dir / "corpus" / "s1_r1.wav").string();
   r = run_command(sf() + " predict " + (dir / "m.model").string() + " " + wav + " --out " +

@@ -115,7 +115,7 @@ TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
           return idle(s) && s.job_log.find("failed") != std::string::npos;
         },
         60s);
-    EXPECT_NE(snap.job_log.find("is left out: choose some in the Model tab"), std::string::npos)
+    EXPECT_NE(snap.job_log.find("is left out: keep at least one (Model tab"), std::string::npos)
         << snap.job_log;
     EXPECT_EQ(snap.model_summary.find("model: 8 takes (1 left out)"), 0u) << snap.model_summary;
     session.handle(ui::ChooseTakes{every, true});
