@@ -272,6 +272,7 @@ void LiveSession::playback_loop() {
   std::unique_ptr<capture::AlsaPlayback> out;
   std::vector<int16_t> chunk;
   const audio::Predictor* opened_for = nullptr;  // the model whose delay the output has
+  int64_t output_delay = 0;                      // and that delay, in samples
   while (running_) {
     bool want = false;
     int64_t delay_samples = 0;
@@ -292,6 +293,7 @@ void LiveSession::playback_loop() {
       try {
         out = std::make_unique<capture::AlsaPlayback>(options_.audio_out, 16000);
         opened_for = model;
+        output_delay = delay_samples;
         // Start behind by as much as the face lags the voice, so sound and face meet.
         std::vector<int16_t> silence(static_cast<size_t>(delay_samples), 0);
         out->write(silence.data(), silence.size());
@@ -316,10 +318,29 @@ void LiveSession::playback_loop() {
       std::this_thread::sleep_for(5ms);
       continue;
     }
+    const uint64_t underruns = out->underruns();
     if (!out->write(chunk.data(), chunk.size())) {
       std::lock_guard lock(mutex_);
       audio_out_status_ = "audio out stopped";
       audio_out_ = false;
+      continue;
+    }
+    if (out->underruns() != underruns) {
+      // The device ran dry (this thread was held up): the delay it held is
+      // gone. What is queued again, here and in the device, is made up to the
+      // delay with silence, or cut to it, so that sound and face meet again.
+      std::lock_guard lock(mutex_);
+      const int64_t short_by =
+          output_delay - out->queued() - static_cast<int64_t>(playback_.size());
+      if (short_by > 0) {
+        playback_.insert(playback_.begin(), static_cast<size_t>(short_by), 0);
+      } else {
+        playback_.erase(playback_.begin(),
+                        playback_.begin() + std::min<int64_t>(-short_by, playback_.size()));
+      }
+      audio_out_status_ = "audio out: ran dry " + std::to_string(out->underruns()) +
+                          " times, delayed " + std::to_string(output_delay * 1000 / 16000) +
+                          " ms again on alsa:" + options_.audio_out;
     }
   }
 }

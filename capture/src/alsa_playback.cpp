@@ -2,6 +2,7 @@
 
 #include <alsa/asoundlib.h>
 
+#include <cerrno>
 #include <stdexcept>
 
 namespace speechface::capture {
@@ -18,6 +19,17 @@ AlsaPlayback::AlsaPlayback(const std::string& name, int rate_hz) {
     throw std::runtime_error("alsa:" + name + ": cannot play 16 kHz mono (" + snd_strerror(err) +
                              ")");
   }
+  snd_pcm_sw_params_t* sw = nullptr;
+  snd_pcm_sw_params_malloc(&sw);
+  err = snd_pcm_sw_params_current(pcm, sw);
+  if (err >= 0) err = snd_pcm_sw_params_set_start_threshold(pcm, sw, 1);
+  if (err >= 0) err = snd_pcm_sw_params(pcm, sw);
+  snd_pcm_sw_params_free(sw);
+  if (err < 0) {
+    snd_pcm_close(pcm);
+    throw std::runtime_error("alsa:" + name + ": cannot set when playback starts (" +
+                             snd_strerror(err) + ")");
+  }
   pcm_ = pcm;
 }
 
@@ -32,12 +44,23 @@ bool AlsaPlayback::write(const int16_t* samples, size_t n) {
   auto* pcm = static_cast<snd_pcm_t*>(pcm_);
   while (n > 0) {
     snd_pcm_sframes_t w = snd_pcm_writei(pcm, samples, n);
+    if (w == -EPIPE) ++underruns_;
     if (w < 0) w = snd_pcm_recover(pcm, static_cast<int>(w), 1);
     if (w < 0) return false;
     samples += w;
     n -= static_cast<size_t>(w);
   }
   return true;
+}
+
+bool AlsaPlayback::running() const {
+  return snd_pcm_state(static_cast<snd_pcm_t*>(pcm_)) == SND_PCM_STATE_RUNNING;
+}
+
+int64_t AlsaPlayback::queued() const {
+  snd_pcm_sframes_t d = 0;
+  if (snd_pcm_delay(static_cast<snd_pcm_t*>(pcm_), &d) < 0) return 0;
+  return d;
 }
 
 }  // namespace speechface::capture

@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "capture/alsa_playback.h"
 #include "capture/aravis_camera.h"
 #include "capture/take.h"
 #include "capture_session.h"
@@ -407,6 +408,25 @@ TEST(Devices, BadDeviceNamesAreClearErrors) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open the capture device"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The live demo's audio out: silence written first must delay what follows by
+// its own length, so the device plays as soon as anything is written, not
+// once its buffer (60 ms) is full. (ALSA's null device: it plays at once.)
+TEST(AlsaPlayback, PlaysFromTheFirstSamplesWritten) {
+  capture::AlsaPlayback out("null", 16000);
+  EXPECT_FALSE(out.running());
+  const std::vector<int16_t> silence(400, 0);  // 25 ms: less than the buffer
+  ASSERT_TRUE(out.write(silence.data(), silence.size()));
+  EXPECT_TRUE(out.running());
+  EXPECT_EQ(out.underruns(), 0u);
+  try {
+    capture::AlsaPlayback none("no_such_pcm", 16000);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("alsa:no_such_pcm: no audio output"), std::string::npos)
         << e.what();
   }
 }
