@@ -140,6 +140,23 @@ void click_control(const std::filesystem::path& state, const std::string& win,
           " sleep 0.2 click 1");
 }
 
+// `speechface panel` on the simulated rig, its session in dir/session, its
+// state in dir/state.json and its output in dir/panel.log.
+std::vector<std::string> panel_command(const std::filesystem::path& dir, bool sim_markers) {
+  std::vector<std::string> argv{
+      test::speechface_binary().string(), "panel",     "--state",
+      (dir / "state.json").string(),      "--session", (dir / "session").string()};
+  if (!sim_markers) argv.push_back("--no-sim-markers");
+  return argv;
+}
+
+// Both views drawn, with their true markers.
+bool views_with_truth(const json& j) {
+  for (int c = 0; c < 2; ++c)
+    if (j["views"][c]["w"].get<double>() <= 0 || j["truth"][c].size() != 27) return false;
+  return true;
+}
+
 bool both_cameras_near(const json& j, double fps) {
   if (j["cameras"].size() != 2) return false;
   for (const json& c : j["cameras"])
@@ -242,16 +259,8 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-click");
   const auto state = dir / "state.json";
-  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--no-sim-markers",
-                            "--state", state.string(), "--session", (dir / "session").string()},
-                           (dir / "panel.log").string());
-  json s = wait_for_state(
-      state,
-      [](const json& j) {
-        return j["views"][0]["w"].get<double>() > 0 && j["views"][1]["w"].get<double>() > 0 &&
-               j["truth"][1].size() == 27;
-      },
-      60s);
+  test::ChildProcess panel(panel_command(dir, false), (dir / "panel.log").string());
+  json s = wait_for_state(state, views_with_truth, 60s);
   ASSERT_FALSE(s.is_null()) << "the panel wrote no state; see " << (dir / "panel.log");
   ASSERT_EQ(s["next_marker"], 0);
   ASSERT_EQ(s["next_camera"], 0);
@@ -326,15 +335,8 @@ TEST(Panel, ZoomedViewPlacesMarkersWhereClicked) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-zoom");
   const auto state = dir / "state.json";
-  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--no-sim-markers",
-                            "--state", state.string(), "--session", (dir / "session").string()},
-                           (dir / "panel.log").string());
-  json s = wait_for_state(
-      state,
-      [](const json& j) {
-        return j["views"][0]["w"].get<double>() > 0 && j["truth"][0].size() == 27;
-      },
-      60s);
+  test::ChildProcess panel(panel_command(dir, false), (dir / "panel.log").string());
+  json s = wait_for_state(state, views_with_truth, 60s);
   ASSERT_EQ(s["truth"][0].size(), 27u) << "see " << (dir / "panel.log");
   ASSERT_EQ(s["next_marker"], 0);
   ASSERT_EQ(s["next_camera"], 0);
@@ -426,9 +428,7 @@ TEST(Panel, DevicesTabSwitchesTheFrameRateAndStopsAndStartsTheDevices) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-devices");
   const auto state = dir / "state.json";
-  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--state", state.string(),
-                            "--session", (dir / "session").string()},
-                           (dir / "panel.log").string());
+  test::ChildProcess panel(panel_command(dir, true), (dir / "panel.log").string());
   json s = wait_for_state(
       state, [](const json& j) { return both_cameras_near(j, 60); }, 60s);
   ASSERT_TRUE(both_cameras_near(s, 60)) << s["cameras"].dump() << "; see " << (dir / "panel.log");
@@ -476,9 +476,7 @@ TEST(Panel, RKeyRecordsTheNextScriptedTake) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-record");
   const auto state = dir / "state.json";
-  test::ChildProcess panel({test::speechface_binary().string(), "panel", "--state", state.string(),
-                            "--session", (dir / "session").string()},
-                           (dir / "panel.log").string());
+  test::ChildProcess panel(panel_command(dir, true), (dir / "panel.log").string());
   json s = wait_for_state(
       state, [](const json& j) { return j["markers_ready"].get<bool>(); }, 60s);
   ASSERT_TRUE(s["markers_ready"].get<bool>()) << "see " << (dir / "panel.log");
