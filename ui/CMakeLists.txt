@@ -7,6 +7,7 @@ add_module(ui
     src/operator_panel.cpp
     src/panel_cameras.cpp
     src/panel_devices.cpp
+    src/panel_present.cpp
     src/panel_session.cpp
   PRIVATE
     PkgConfig::IMGUI PkgConfig::EPOXY)

@@ -45,6 +45,9 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_option("--state", o.state_file,
                 "Write the panel's state as JSON here, ten times a second");
   c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));
+  c->add_flag(
+      "--present", o.present,
+      "Start with the face alone, filling the window, for an audience (F or Esc: the panel)");
 }
 
 // What the options mean together.

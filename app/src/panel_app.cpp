@@ -70,6 +70,7 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
     return nlohmann::json{{"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}};
   };
   j["face"] = rect(panel.face_rect());
+  j["presenting"] = panel.presenting();
   j["controls"] = nlohmann::json::object();
   for (const auto& [name, r] : panel.controls()) j["controls"][name] = rect(r);
   j["next_marker"] = s.next_marker;
@@ -129,6 +130,7 @@ int run_panel(const PanelAppOptions& o) {
   const render::FapDeformer deformer(face);
   render::WindowRegionTarget target(render::live_antialiasing());
   ui::OperatorPanel panel;
+  panel.set_presenting(o.present);
   ui::PanelSnapshot snap;
   std::vector<ui::PanelCommand> commands;
   std::vector<glm::vec3> positions;

@@ -20,6 +20,7 @@ struct PanelAppOptions {
   int height = 900;
   bool simulated_rig = false;   // --sim: the virtual devices, whatever else was asked for
   bool wait_for_model = false;  // start counting frames once the lip-sync model is live
+  bool present = false;         // start with the face alone, for an audience
 };
 
 // ~/speechface-session: where the panel keeps takes, corpus and models.

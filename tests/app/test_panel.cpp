@@ -182,6 +182,29 @@ std::pair<int, int> png_size(const std::filesystem::path& f) {
   return {be32(16), be32(20)};
 }
 
+// The face drawn in the rectangle the panel left for it: skin in its middle
+// (cheeks and nose), the face view's own background in its corners.
+void expect_face_in(const cv::Mat& shot, const json& f) {
+  const int fx = f["x"].get<int>(), fy = f["y"].get<int>();
+  const int fw = f["w"].get<int>(), fh = f["h"].get<int>();
+  const auto pixel = [&](int x, int y) { return shot.at<cv::Vec3b>(y, x); };  // BGR
+  int skin = 0, n = 0;
+  const int across = std::min(fw, fh) * 15 / 100;  // the face is as wide as the view is tall
+  for (int y = fy + fh * 45 / 100; y < fy + fh * 55 / 100; y += 4) {
+    for (int x = fx + fw / 2 - across; x < fx + fw / 2 + across; x += 4, ++n) {
+      const cv::Vec3b p = pixel(x, y);
+      skin += p[2] > 120 && p[2] > p[1] && p[1] > p[0];  // red over green over blue
+    }
+  }
+  EXPECT_GT(skin, n * 9 / 10) << skin << " of " << n << " pixels skin-coloured";
+  for (const auto& [x, y] : {std::pair{fx + 3, fy + 3}, std::pair{fx + fw - 4, fy + fh - 4}}) {
+    const cv::Vec3b p = pixel(x, y);  // 0.13, 0.14, 0.17 of full scale
+    EXPECT_NEAR(p[2], 33, 2);
+    EXPECT_NEAR(p[1], 36, 2);
+    EXPECT_NEAR(p[0], 43, 2);
+  }
+}
+
 TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   REQUIRE_DISPLAY();
   const auto dir = test::fresh_temp_dir("panel-demo");
@@ -198,25 +221,9 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   const cv::Mat shot = cv::imread((dir / "panel.png").string(), cv::IMREAD_COLOR);  // BGR
   ASSERT_FALSE(shot.empty());
   const json& f = s["face"];
-  const int fx = f["x"].get<int>(), fy = f["y"].get<int>();
-  const int fw = f["w"].get<int>(), fh = f["h"].get<int>();
-  ASSERT_GT(fw, 300);
-  ASSERT_GT(fh, 300);
-  const auto pixel = [&](int x, int y) { return shot.at<cv::Vec3b>(y, x); };
-  int skin = 0, n = 0;
-  for (int y = fy + fh * 45 / 100; y < fy + fh * 55 / 100; y += 4) {  // cheeks and nose
-    for (int x = fx + fw * 35 / 100; x < fx + fw * 65 / 100; x += 4, ++n) {
-      const cv::Vec3b p = pixel(x, y);
-      skin += p[2] > 120 && p[2] > p[1] && p[1] > p[0];  // red over green over blue
-    }
-  }
-  EXPECT_GT(skin, n * 9 / 10) << skin << " of " << n << " pixels skin-coloured";
-  for (const auto& [x, y] : {std::pair{fx + 3, fy + 3}, std::pair{fx + fw - 4, fy + fh - 4}}) {
-    const cv::Vec3b p = pixel(x, y);  // 0.13, 0.14, 0.17 of full scale
-    EXPECT_NEAR(p[2], 33, 2);
-    EXPECT_NEAR(p[1], 36, 2);
-    EXPECT_NEAR(p[0], 43, 2);
-  }
+  ASSERT_GT(f["w"].get<int>(), 300);
+  ASSERT_GT(f["h"].get<int>(), 300);
+  expect_face_in(shot, f);
   EXPECT_EQ(s["frames"], 240);
   EXPECT_TRUE(s["simulated"].get<bool>());
   // The Devices tab lists what this machine has, the simulated rig included.
@@ -470,6 +477,61 @@ TEST(Panel, DevicesTabSwitchesTheFrameRateAndStopsAndStartsTheDevices) {
   EXPECT_TRUE(both_cameras_near(s, 30)) << s["cameras"].dump();  // the rate chosen stays
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
+}
+
+// The presenter's view: the face alone, filling the window, from the Face
+// window's Present button or F; Esc or F brings the panel back. Headless,
+// `demo --present` shows it.
+TEST(Panel, PresentShowsTheFaceAloneAndEscBringsThePanelBack) {
+  REQUIRE_XDOTOOL_ON_PANEL();
+  const auto dir = test::fresh_temp_dir("panel-present");
+  const auto state = dir / "state.json";
+  test::ChildProcess panel(panel_command(dir, true), (dir / "panel.log").string());
+  json s = wait_for_state(
+      state, [](const json& j) { return j["controls"].contains("Present"); }, 60s);
+  ASSERT_TRUE(s["controls"].contains("Present")) << "see " << (dir / "panel.log");
+  EXPECT_FALSE(s["presenting"].get<bool>());
+  const double panel_face_w = s["face"]["w"].get<double>();
+  EXPECT_LT(panel_face_w, 600);
+  const std::string win = panel_window();
+  ASSERT_FALSE(win.empty()) << "no panel window";
+  const auto presenting = [&](bool on) {
+    return wait_for_state(
+        state,
+        [&](const json& j) {
+          return j["presenting"].get<bool>() == on &&
+                 (on ? j["face"]["w"].get<double>() > 1500 : j["controls"].contains("tab:Devices"));
+        },
+        10s);
+  };
+  click_control(state, win, "Present");
+  s = presenting(true);
+  ASSERT_TRUE(s["presenting"].get<bool>());
+  EXPECT_GT(s["face"]["w"].get<double>(), 1500);  // of the window's 1600 x 900
+  EXPECT_GT(s["face"]["h"].get<double>(), 800);
+  EXPECT_FALSE(s["controls"].contains("tab:Devices"));  // nothing of the panel
+  xdotool("key --window " + win + " Escape");
+  s = presenting(false);
+  EXPECT_FALSE(s["presenting"].get<bool>());
+  EXPECT_EQ(s["face"]["w"].get<double>(), panel_face_w);
+  xdotool("key --window " + win + " f");
+  EXPECT_TRUE(presenting(true)["presenting"].get<bool>());
+  xdotool("key --window " + win + " f");
+  EXPECT_FALSE(presenting(false)["presenting"].get<bool>());
+  panel.kill(SIGTERM);
+  EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
+
+  const auto r = test::run_command(
+      test::speechface_binary().string() + " demo --present --frames 120 --screenshot " +
+      (dir / "present.png").string() + " --state " + (dir / "present.json").string() +
+      " --session " + (dir / "session").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const json p = read_state(dir / "present.json");
+  EXPECT_TRUE(p["presenting"].get<bool>());
+  const cv::Mat shot = cv::imread((dir / "present.png").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(shot.empty());
+  ASSERT_GT(p["face"]["w"].get<int>(), 1500);
+  expect_face_in(shot, p["face"]);
 }
 
 TEST(Panel, RKeyRecordsTheNextScriptedTake) {

@@ -16,6 +16,7 @@ struct OperatorPanel::Impl {
   ScreenRect face;
   detail::Controls controls;
   float cameras_content_h = 0;  // how tall the camera window's content was last frame
+  bool presenting = false;      // the face alone, for an audience
 };
 
 OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
@@ -32,6 +33,12 @@ ViewPlacement OperatorPanel::view(int c) const {
 }
 ScreenRect OperatorPanel::face_rect() const {
   return impl_->face;
+}
+bool OperatorPanel::presenting() const {
+  return impl_->presenting;
+}
+void OperatorPanel::set_presenting(bool on) {
+  impl_->presenting = on;
 }
 const std::map<std::string, ScreenRect>& OperatorPanel::controls() const {
   return impl_->controls;
@@ -54,7 +61,17 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
       out.push_back(StartRecording{});  // waits for a job that is running, once
     }
   }
+  // F shows the face alone and brings the panel back; so does Esc.
+  if (!ImGui::GetIO().WantTextInput) {
+    if (ImGui::IsKeyPressed('F', false)) impl_->presenting = !impl_->presenting;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) impl_->presenting = false;
+  }
   impl_->controls.clear();
+  impl_->face = {};
+  if (impl_->presenting) {
+    detail::draw_presenting(s, impl_->face, out);
+    return;
+  }
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   const float left_w = 430, right_w = std::max(340.0f, size.x * 0.27f);
   const float mid_w = size.x - left_w - right_w;
@@ -120,8 +137,8 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
 
   ImGui::SetNextWindowPos({left_w + mid_w, 0});
   ImGui::SetNextWindowSize({right_w, size.y});
-  impl_->face = {};
-  if (ImGui::Begin("Face", nullptr, fixed)) detail::draw_face(s, impl_->face, out);
+  if (ImGui::Begin("Face", nullptr, fixed))
+    detail::draw_face(s, impl_->face, impl_->controls, out, impl_->presenting);
   ImGui::End();
 }
 

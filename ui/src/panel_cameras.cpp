@@ -257,28 +257,42 @@ void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   }
 }
 
-void draw_face(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out) {
-  float yaw = s.face_yaw, pitch = s.face_pitch, distance = s.face_distance;
-  const float w = ImGui::GetContentRegionAvail().x, h = w * s.face_aspect;
+void face_area(const PanelSnapshot& s, ImVec2 size, ScreenRect& face, FaceOrbit& orbit) {
+  orbit = {s.face_yaw, s.face_pitch, s.face_distance};
   const ImVec2 at = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("face", {w, h});  // the face is drawn here, under the panel
-  face = {at.x, at.y, w, h};
+  ImGui::InvisibleButton("face", size);  // the face is drawn here, under the panel
+  face = {at.x, at.y, size.x, size.y};
   if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
       const ImVec2 d = ImGui::GetIO().MouseDelta;
-      yaw -= d.x * 0.4f;
-      pitch = std::clamp(pitch + d.y * 0.3f, -60.0f, 60.0f);
+      orbit.yaw -= d.x * 0.4f;
+      orbit.pitch = std::clamp(orbit.pitch + d.y * 0.3f, -60.0f, 60.0f);
     }
     const float wheel = ImGui::GetIO().MouseWheel;
-    if (wheel != 0) distance = std::clamp(distance * (1 - 0.1f * wheel), 250.0f, 1500.0f);
+    if (wheel != 0)
+      orbit.distance = std::clamp(orbit.distance * (1 - 0.1f * wheel), 250.0f, 1500.0f);
   }
-  ImGui::SliderFloat("turn", &yaw, -180, 180, "%.0f deg");
-  ImGui::SliderFloat("tilt", &pitch, -60, 60, "%.0f deg");
-  ImGui::SliderFloat("zoom", &distance, 250, 1500, "%.0f mm");
-  if (yaw != s.face_yaw || pitch != s.face_pitch || distance != s.face_distance) {
-    out.push_back(OrbitFace{yaw, pitch, distance});
-  }
+}
+
+void send_orbit(const PanelSnapshot& s, const FaceOrbit& o, std::vector<PanelCommand>& out) {
+  if (o.yaw != s.face_yaw || o.pitch != s.face_pitch || o.distance != s.face_distance)
+    out.push_back(OrbitFace{o.yaw, o.pitch, o.distance});
+}
+
+void draw_face(const PanelSnapshot& s, ScreenRect& face, Controls& controls,
+               std::vector<PanelCommand>& out, bool& presenting) {
+  const float w = ImGui::GetContentRegionAvail().x;
+  FaceOrbit o;
+  face_area(s, {w, w * s.face_aspect}, face, o);
+  ImGui::SliderFloat("turn", &o.yaw, -180, 180, "%.0f deg");
+  ImGui::SliderFloat("tilt", &o.pitch, -60, 60, "%.0f deg");
+  ImGui::SliderFloat("zoom", &o.distance, 250, 1500, "%.0f mm");
+  send_orbit(s, o, out);
   ImGui::TextDisabled("drag to turn, wheel to zoom   %.0f fps", s.ui_fps);
+  if (ImGui::Button("Present (F)")) presenting = true;
+  mark_control(controls, "Present");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The face alone, filling the window, for the audience; F or Esc comes back");
 }
 
 }  // namespace speechface::ui::detail

@@ -1,6 +1,8 @@
 // The panels of the operator panel, each a function drawing from the snapshot.
 #pragma once
 
+#include <imgui.h>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -55,7 +57,19 @@ void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& controls,
                   std::vector<PanelCommand>& out);
 void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out);
-// Leaves `face` for the application to draw the face in; drags orbit it.
-void draw_face(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out);
+// The face's view as the mouse turns and zooms it.
+struct FaceOrbit {
+  float yaw = 0, pitch = 0, distance = 560;
+};
+// Leaves `face` (size `size`, at the cursor) for the application to draw the
+// face in; dragging turns it and the wheel zooms, from the snapshot's view.
+void face_area(const PanelSnapshot& s, ImVec2 size, ScreenRect& face, FaceOrbit& orbit);
+// Sends the view when the mouse changed it.
+void send_orbit(const PanelSnapshot& s, const FaceOrbit& orbit, std::vector<PanelCommand>& out);
+// The Face window: the face, its view's sliders, and the button that sets `presenting`.
+void draw_face(const PanelSnapshot& s, ScreenRect& face, Controls& controls,
+               std::vector<PanelCommand>& out, bool& presenting);
+// The presenter's view: the face filling the window, and a status line.
+void draw_presenting(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out);
 
 }  // namespace speechface::ui::detail

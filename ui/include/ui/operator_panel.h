@@ -41,6 +41,10 @@ class OperatorPanel {
   ViewPlacement view(int c) const;
   // The rectangle left for the face last frame (screen pixels; empty when hidden).
   ScreenRect face_rect() const;
+  // Whether it shows the face alone, for an audience (the Face window's
+  // Present button, or F; F or Esc comes back).
+  bool presenting() const;
+  void set_presenting(bool on);
   // Where the controls that tools and tests press were drawn last frame, by
   // label: tabs as "tab:Devices", items of an open list as "frame rate/30 fps".
   const std::map<std::string, ScreenRect>& controls() const;

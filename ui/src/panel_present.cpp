@@ -1,0 +1,35 @@
+// The presenter's view: the face alone, filling the window, for an audience,
+// with one status line (the mode and the latency) under it.
+#include <imgui.h>
+
+#include "panels.h"
+
+namespace speechface::ui::detail {
+
+void draw_presenting(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out) {
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({0, 0});
+  ImGui::SetNextWindowSize(size);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoScrollWithMouse;
+  if (ImGui::Begin("Presenting", nullptr, flags)) {
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    FaceOrbit orbit;
+    face_area(s, {avail.x, avail.y - ImGui::GetFrameHeightWithSpacing()}, face, orbit);
+    send_orbit(s, orbit, out);
+    if (s.live) {
+      ImGui::Text("live lip-sync, %s: latency %.0f ms (look-ahead %.0f ms)   %s",
+                  s.causal ? "causal mode" : "the paper's mode", s.latency_ms, s.lookahead_ms,
+                  s.audio_out_status.c_str());
+    } else {
+      ImGui::TextDisabled("live lip-sync is off: the face shows the tracked lips");
+    }
+    const char* back = "F or Esc: back to the panel";
+    ImGui::SameLine(avail.x - ImGui::CalcTextSize(back).x);
+    ImGui::TextDisabled("%s", back);
+  }
+  ImGui::End();
+}
+
+}  // namespace speechface::ui::detail
