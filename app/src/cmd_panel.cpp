@@ -48,6 +48,7 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
   c->add_flag(
       "--present", o.present,
       "Start with the face alone, filling the window, for an audience (F or Esc: the panel)");
+  c->add_flag("--fullscreen", o.fullscreen, "Start filling the screen (F11: a window again)");
 }
 
 // What the options mean together.

@@ -280,7 +280,8 @@ void LiveSession::handle(const ui::PanelCommand& command) {
               playback_.clear();  // what was not played yet is not played later
             }
           },
-          [&](const ui::OrbitFace&) {},
+          [&](const ui::OrbitFace&) {},  // the window's: run_panel takes them
+          [&](const ui::SetFullscreen&) {},
           [&](const ui::SetExposureGain& c) {
             const auto session = capture();
             const std::string why =

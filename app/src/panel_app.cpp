@@ -25,7 +25,8 @@ struct FrameCost {
 };
 
 void write_state(const std::string& path, const ui::PanelSnapshot& s,
-                 const ui::OperatorPanel& panel, int64_t frames, const FrameCost& cost) {
+                 const ui::OperatorPanel& panel, const PanelWindow& window, int64_t frames,
+                 const FrameCost& cost) {
   nlohmann::json j;
   j["frames"] = frames;
   j["ui_fps"] = s.ui_fps;
@@ -71,6 +72,9 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   };
   j["face"] = rect(panel.face_rect());
   j["presenting"] = panel.presenting();
+  j["fullscreen"] = s.fullscreen;
+  const auto [w, h] = window.size();
+  j["window"] = {{"w", w}, {"h", h}};
   j["controls"] = nlohmann::json::object();
   for (const auto& [name, r] : panel.controls()) j["controls"][name] = rect(r);
   j["next_marker"] = s.next_marker;
@@ -131,6 +135,7 @@ int run_panel(const PanelAppOptions& o) {
   render::WindowRegionTarget target(render::live_antialiasing());
   ui::OperatorPanel panel;
   panel.set_presenting(o.present);
+  window.set_fullscreen(o.fullscreen);
   ui::PanelSnapshot snap;
   std::vector<ui::PanelCommand> commands;
   std::vector<glm::vec3> positions;
@@ -157,6 +162,7 @@ int run_panel(const PanelAppOptions& o) {
     snap.face_pitch = view.pitch_deg;
     snap.face_distance = view.distance_mm;
     snap.ui_fps = ui_fps;
+    snap.fullscreen = window.fullscreen();
     window.new_frame();
     commands.clear();
     panel.draw(snap, commands);
@@ -191,6 +197,8 @@ int run_panel(const PanelAppOptions& o) {
         view.yaw_deg = orbit->yaw;
         view.pitch_deg = orbit->pitch;
         view.distance_mm = orbit->distance;
+      } else if (const auto* full = std::get_if<ui::SetFullscreen>(&c)) {
+        window.set_fullscreen(full->on);
       } else {
         session.handle(c);
       }
@@ -206,7 +214,7 @@ int run_panel(const PanelAppOptions& o) {
       fps_mark = now;
     }
     if (!o.state_file.empty() && (now - last_state > std::chrono::milliseconds(100) || last)) {
-      write_state(o.state_file, snap, panel, frames, cost);
+      write_state(o.state_file, snap, panel, window, frames, cost);
       last_state = now;
     }
     if (last) break;

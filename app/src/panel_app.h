@@ -21,6 +21,7 @@ struct PanelAppOptions {
   bool simulated_rig = false;   // --sim: the virtual devices, whatever else was asked for
   bool wait_for_model = false;  // start counting frames once the lip-sync model is live
   bool present = false;         // start with the face alone, for an audience
+  bool fullscreen = false;      // start filling the screen
 };
 
 // ~/speechface-session: where the panel keeps takes, corpus and models.

@@ -95,6 +95,31 @@ PanelWindow::~PanelWindow() {
   glfwTerminate();
 }
 
+void PanelWindow::set_fullscreen(bool on) {
+  if (on == fullscreen()) return;
+  if (on) {
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+    if (!mode) return;  // no monitor to fill: the window stays
+    glfwGetWindowPos(window_, &windowed_[0], &windowed_[1]);
+    glfwGetWindowSize(window_, &windowed_[2], &windowed_[3]);
+    glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+  } else {
+    glfwSetWindowMonitor(window_, nullptr, windowed_[0], windowed_[1], windowed_[2], windowed_[3],
+                         GLFW_DONT_CARE);
+  }
+}
+
+std::array<int, 2> PanelWindow::size() const {
+  std::array<int, 2> s{};
+  glfwGetWindowSize(window_, &s[0], &s[1]);
+  return s;
+}
+
+bool PanelWindow::fullscreen() const {
+  return glfwGetWindowMonitor(window_) != nullptr;
+}
+
 bool PanelWindow::should_close() const {
   return g_stop || glfwWindowShouldClose(window_);
 }

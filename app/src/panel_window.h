@@ -35,6 +35,10 @@ class PanelWindow {
   // The back buffer as it will be shown (after render()).
   render::RgbImage read_back() const;
   void present();  // swaps
+  // Full screen on the primary monitor, or back to the window as it was.
+  void set_fullscreen(bool on);
+  bool fullscreen() const;
+  std::array<int, 2> size() const;  // in screen pixels
   // Sleeps out the rest of the 1/60 s frame when swapping does not wait for
   // the display (a virtual framebuffer). `sleep_until`, when given, does the
   // sleeping and may end it early (something new to show).
@@ -42,6 +46,7 @@ class PanelWindow {
 
  private:
   GLFWwindow* window_ = nullptr;
+  std::array<int, 4> windowed_{};  // x, y, width, height before full screen
   std::chrono::steady_clock::time_point frame_start_;
   std::chrono::steady_clock::duration oversleep_{};  // the last sleep's, taken off the next
 };

@@ -480,8 +480,8 @@ TEST(Panel, DevicesTabSwitchesTheFrameRateAndStopsAndStartsTheDevices) {
 }
 
 // The presenter's view: the face alone, filling the window, from the Face
-// window's Present button or F; Esc or F brings the panel back. Headless,
-// `demo --present` shows it.
+// window's Present button or F; Esc or F brings the panel back; F11 fills the
+// screen. Headless, `demo --present` shows it.
 TEST(Panel, PresentShowsTheFaceAloneAndEscBringsThePanelBack) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-present");
@@ -518,6 +518,29 @@ TEST(Panel, PresentShowsTheFaceAloneAndEscBringsThePanelBack) {
   EXPECT_TRUE(presenting(true)["presenting"].get<bool>());
   xdotool("key --window " + win + " f");
   EXPECT_FALSE(presenting(false)["presenting"].get<bool>());
+  // F11 fills the screen, and gives the window back as it was.
+  int screen_w = 0, screen_h = 0;
+  ASSERT_EQ(std::sscanf(test::run_command("xdotool getdisplaygeometry").out.c_str(), "%d %d",
+                        &screen_w, &screen_h),
+            2);
+  const auto window_is = [&](int w, int h, bool full) {
+    return wait_for_state(
+        state,
+        [&](const json& j) {
+          return j["window"]["w"] == w && j["window"]["h"] == h && j["fullscreen"] == full;
+        },
+        10s);
+  };
+  xdotool("key --window " + win + " F11");
+  s = window_is(screen_w, screen_h, true);
+  EXPECT_TRUE(s["fullscreen"].get<bool>());
+  EXPECT_EQ(s["window"]["w"], screen_w);
+  EXPECT_EQ(s["window"]["h"], screen_h);
+  xdotool("key --window " + win + " F11");
+  s = window_is(1600, 900, false);
+  EXPECT_FALSE(s["fullscreen"].get<bool>());
+  EXPECT_EQ(s["window"]["w"], 1600);
+  EXPECT_EQ(s["window"]["h"], 900);
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
 

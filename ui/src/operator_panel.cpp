@@ -61,11 +61,14 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
       out.push_back(StartRecording{});  // waits for a job that is running, once
     }
   }
-  // F shows the face alone and brings the panel back; so does Esc.
+  // F shows the face alone and brings the panel back; so does Esc. F11
+  // fills the screen (ImGui 1.86 has no name for it: GLFW's code is 300).
   if (!ImGui::GetIO().WantTextInput) {
     if (ImGui::IsKeyPressed('F', false)) impl_->presenting = !impl_->presenting;
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) impl_->presenting = false;
   }
+  constexpr int kKeyF11 = 300;
+  if (ImGui::IsKeyPressed(kKeyF11, false)) out.push_back(SetFullscreen{!s.fullscreen});
   impl_->controls.clear();
   impl_->face = {};
   if (impl_->presenting) {
@@ -123,8 +126,10 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
                               : size.y * 0.62f;
   ImGui::SetNextWindowPos({left_w, 0});
   ImGui::SetNextWindowSize({mid_w, cameras_h});
-  // The wheel zooms the views; it does not scroll their window.
-  if (ImGui::Begin("Cameras", nullptr, fixed | ImGuiWindowFlags_NoScrollWithMouse)) {
+  // The wheel zooms the views; their window fits them and never scrolls (a
+  // scroll bar would narrow the views, and so make them fit again).
+  if (ImGui::Begin("Cameras", nullptr,
+                   fixed | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoScrollbar)) {
     detail::draw_cameras(s, impl_->views, impl_->controls, out);
     impl_->cameras_content_h = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y;
   }

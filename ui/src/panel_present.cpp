@@ -25,7 +25,8 @@ void draw_presenting(const PanelSnapshot& s, ScreenRect& face, std::vector<Panel
     } else {
       ImGui::TextDisabled("live lip-sync is off: the face shows the tracked lips");
     }
-    const char* back = "F or Esc: back to the panel";
+    const char* back = s.fullscreen ? "F or Esc: back to the panel   F11: a window again"
+                                    : "F or Esc: back to the panel   F11: full screen";
     ImGui::SameLine(avail.x - ImGui::CalcTextSize(back).x);
     ImGui::TextDisabled("%s", back);
   }

@@ -124,6 +124,7 @@ struct PanelSnapshot {
   // Status line
   std::string message;
   double ui_fps = 0;
+  bool fullscreen = false;  // the window fills the screen
 };
 
 // Commands the panel sends back.
@@ -174,6 +175,10 @@ struct SetCausal {
 struct SetAudioOut {
   bool on;
 };
+// F11: the window fills the screen, or is a window again (the application's).
+struct SetFullscreen {
+  bool on = true;
+};
 struct OrbitFace {
   float yaw, pitch, distance;
 };
@@ -198,6 +203,6 @@ using PanelCommand =
                  StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
                  UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
                  UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace, RescanDevices,
-                 SetExposureGain, UseDevices, SetDevicesRunning, ChooseTakes>;
+                 SetExposureGain, UseDevices, SetDevicesRunning, ChooseTakes, SetFullscreen>;
 
 }  // namespace speechface::ui
