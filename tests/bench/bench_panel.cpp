@@ -2,7 +2,8 @@
 // simulated rig (cameras, tracking, live lip-sync, the face) against an empty
 // Dear ImGui frame in the same window setup and the same 60 fps pacing (ratio
 // 1.0: the panel keeps 60 fps), and the live lip-sync latency, paper mode and
-// causal, against its look-ahead (the part no implementation can avoid).
+// causal, against its look-ahead (the part no implementation can avoid); and
+// the presenter's view (the face alone, filling the window).
 // Needs a display (./run.sh bench uses Xvfb when there is none).
 #include <benchmark/benchmark.h>
 #include <imgui.h>
@@ -23,12 +24,14 @@ constexpr int kFrames = 600;  // 10 s at 60 fps
 
 void BM_Panel_SimulatedRig_Live(benchmark::State& state) {
   const bool causal = state.range(0) != 0;
+  const bool present = state.range(1) != 0;
   const auto dir = std::filesystem::temp_directory_path() / "speechface-bench-panel";
   nlohmann::json s;
   for (auto _ : state) {
     PanelAppOptions o;
     o.live.session_dir = dir;
     o.live.causal = causal;
+    o.present = present;
     o.frames = kFrames;
     o.wait_for_model = true;
     o.state_file = (dir / "state.json").string();
@@ -54,9 +57,10 @@ void BM_Panel_SimulatedRig_Live(benchmark::State& state) {
       s["latency_ms"].get<double>() - s["lookahead_ms"].get<double>();
 }
 BENCHMARK(BM_Panel_SimulatedRig_Live)
-    ->ArgName("causal")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"causal", "present"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
@@ -92,13 +96,17 @@ BENCHMARK(BM_Baseline_EmptyImGuiFrame)
 
 const bool kRatios = [] {
   bench::report_ratio("panel frame (paper mode) / empty ImGui frame",
-                      "BM_Panel_SimulatedRig_Live/causal:0/iterations:1/manual_time",
+                      "BM_Panel_SimulatedRig_Live/causal:0/present:0/iterations:1/manual_time",
                       "BM_Baseline_EmptyImGuiFrame/iterations:300/manual_time",
                       "1.0 (60 fps with everything live)");
   bench::report_ratio("panel frame (causal mode) / empty ImGui frame",
-                      "BM_Panel_SimulatedRig_Live/causal:1/iterations:1/manual_time",
+                      "BM_Panel_SimulatedRig_Live/causal:1/present:0/iterations:1/manual_time",
                       "BM_Baseline_EmptyImGuiFrame/iterations:300/manual_time",
                       "1.0 (60 fps with everything live)");
+  bench::report_ratio("presenter's view (the face alone) / empty ImGui frame",
+                      "BM_Panel_SimulatedRig_Live/causal:0/present:1/iterations:1/manual_time",
+                      "BM_Baseline_EmptyImGuiFrame/iterations:300/manual_time",
+                      "1.0 (60 fps)");
   return true;
 }();
 
