@@ -337,7 +337,7 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
 // Zooming a view for a closer look: the wheel zooms about the mouse (the pixel
 // under it stays there), the right button drags the picture, a Shift-click on
 // the zoomed picture places the marker on the image pixel under the mouse, and
-// "Whole pictures" zooms out again.
+// "Whole pictures" zooms out again. The other view follows the zoomed one.
 TEST(Panel, ZoomedViewPlacesMarkersWhereClicked) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-zoom");
@@ -361,7 +361,10 @@ TEST(Panel, ZoomedViewPlacesMarkersWhereClicked) {
       state, [&](const json& j) { return j["views"][0]["scale"].get<double>() > 2 * fit; }, 5s);
   const double scale = s["views"][0]["scale"].get<double>();
   EXPECT_NEAR(scale, fit * std::pow(1.25, 4), 0.01 * fit);
-  EXPECT_EQ(s["views"][1]["scale"].get<double>(), fit);  // the other view is as it was
+  // The other view follows, to show the same part of its picture.
+  EXPECT_EQ(s["views"][1]["scale"].get<double>(), scale);
+  EXPECT_EQ(s["views"][1]["image_x0"].get<double>(), s["views"][0]["image_x0"].get<double>());
+  EXPECT_EQ(s["views"][1]["image_y0"].get<double>(), s["views"][0]["image_y0"].get<double>());
   {
     const auto [jx, jy] = image_of(s, 0, mx, my);
     EXPECT_NEAR(jx, ix, 0.01);
@@ -424,6 +427,7 @@ TEST(Panel, ZoomedViewPlacesMarkersWhereClicked) {
   EXPECT_EQ(s["views"][0]["scale"].get<double>(), fit);
   EXPECT_EQ(s["views"][0]["image_x0"], 0.0);
   EXPECT_EQ(s["views"][0]["image_y0"], 0.0);
+  EXPECT_EQ(s["views"][1]["scale"].get<double>(), fit);
   EXPECT_FALSE(s["controls"].contains("Whole pictures"));
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");

@@ -1,7 +1,7 @@
 // The two camera views: live pictures, markers with labels and confidence,
 // placement by click (the panel asks for each marker in turn, in both views),
 // drag to correct, a lost marker placed again with one click. The wheel zooms
-// a view about the mouse and the right button drags it. A loupe shows the
+// a view about the mouse and the right button drags it; the other view follows. A loupe shows the
 // picture around the mouse at full resolution and more while placing; a click
 // goes to the marker's centre nearby unless Shift is held.
 #include <epoxy/gl.h>
@@ -84,8 +84,9 @@ void zoom_and_pan(CameraViewState& v, const CameraImage& img, float fit, const I
   v.y0 = std::clamp(v.y0, 0.0f, h - h / v.zoom);
 }
 
-void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
+void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
           std::vector<PanelCommand>& out) {
+  CameraViewState& v = views[c];
   const CameraImage& img = s.views[c];
   upload(v, img);
   ImGui::BeginGroup();
@@ -106,8 +107,18 @@ void view(int c, const PanelSnapshot& s, CameraViewState& v, float width,
   v.scale = fit * v.zoom;
   // Zoomed before the picture is drawn, so the picture and its markers agree.
   const ImVec2 far{origin.x + size.x, origin.y + size.y};
+  const float zoom = v.zoom, x0 = v.x0, y0 = v.y0;
   zoom_and_pan(v, img, fit, origin,
                ImGui::IsWindowHovered() && ImGui::IsMouseHoveringRect(origin, far));
+  if (v.zoom != zoom || v.x0 != x0 || v.y0 != y0) {
+    // The other view follows: both show the face in about the same place, and
+    // the panel asks for each marker in one view, then in the other.
+    CameraViewState& other = views[1 - c];
+    other.zoom = v.zoom;
+    other.x0 = v.x0;
+    other.y0 = v.y0;
+    if (s.views[1 - c].width > 0) other.scale = other.rect.w / s.views[1 - c].width * other.zoom;
+  }
   const float iw = static_cast<float>(img.width), ih = static_cast<float>(img.height);
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)), size,
                {v.x0 / iw, v.y0 / ih}, {(v.x0 + iw / v.zoom) / iw, (v.y0 + ih / v.zoom) / ih});
@@ -225,9 +236,9 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
     ImGui::TextDisabled("measured lips: once every marker is placed in both views");
   }
   const float w = (ImGui::GetContentRegionAvail().x - 10) / 2;
-  view(0, s, views[0], w, out);
+  view(0, s, views, w, out);
   ImGui::SameLine();
-  view(1, s, views[1], w, out);
+  view(1, s, views, w, out);
 }
 
 void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
