@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
@@ -561,7 +562,7 @@ TEST(Panel, PresentShowsTheFaceAloneAndEscBringsThePanelBack) {
   expect_face_in(shot, p["face"]);
 }
 
-TEST(Panel, RKeyRecordsTheNextScriptedTake) {
+TEST(Panel, RKeyRecordsATakeThatTheModelTabCanLeaveOut) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-record");
   const auto state = dir / "state.json";
@@ -608,6 +609,17 @@ TEST(Panel, RKeyRecordsTheNextScriptedTake) {
   EXPECT_LE(std::abs(periods[0] - periods[1]), 1) << r.out;
   // The simulated devices share one clock: no drift, skipped frames or not.
   EXPECT_LT(std::abs(in["audio"]["drift_ppm"].get<double>()), 50.0) << r.out;
+  // The Model tab leaves the take out when its box is unticked, and keeps that in the session.
+  const std::string id = t["id"].get<std::string>();
+  EXPECT_TRUE(t["chosen"].get<bool>());
+  click_control(state, win, "tab:Model");
+  click_control(state, win, "take:" + id);
+  s = wait_for_state(
+      state, [](const json& j) { return !j["takes"][0]["chosen"].get<bool>(); }, 10s);
+  EXPECT_FALSE(s["takes"][0]["chosen"].get<bool>());
+  std::ifstream left_out(dir / "session" / "left_out_takes.txt");
+  const std::string listed{std::istreambuf_iterator<char>(left_out), {}};
+  EXPECT_NE(listed.find("\n" + id + "\n"), std::string::npos) << listed;
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0);
 }

@@ -111,7 +111,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
         ImGui::EndTabItem();
       }
       if (tab("Model")) {
-        detail::draw_model(s, out);
+        detail::draw_model(s, impl_->controls, out);
         ImGui::EndTabItem();
       }
       ImGui::EndTabBar();

@@ -129,7 +129,7 @@ void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
 }
 
 // The takes to track, train on and evaluate, each ticked or not.
-void choose_takes(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+void choose_takes(const PanelSnapshot& s, Controls& controls, std::vector<PanelCommand>& out) {
   size_t chosen = 0;
   for (const auto& t : s.takes) chosen += t.chosen;
   ImGui::Text("Takes to use: %zu of %zu", chosen, s.takes.size());
@@ -158,6 +158,7 @@ void choose_takes(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
       ImGui::TableNextColumn();
       bool on = t.chosen;
       if (ImGui::Checkbox(t.id.c_str(), &on)) out.push_back(ChooseTakes{{t.id}, on});
+      mark_control(controls, "take:" + t.id);
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s (repetition %d)", t.sentence.c_str(), t.repetition);
       ImGui::TableNextColumn();
@@ -169,9 +170,9 @@ void choose_takes(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   }
 }
 
-void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
+void draw_model(const PanelSnapshot& s, Controls& controls, std::vector<PanelCommand>& out) {
   ImGui::TextWrapped("%s", s.model_summary.c_str());
-  choose_takes(s, out);
+  choose_takes(s, controls, out);
   const bool busy = !s.job.empty();
   ImGui::BeginDisabled(busy);
   if (ImGui::Button("Track takes")) out.push_back(TrackTakes{});

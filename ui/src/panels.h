@@ -53,7 +53,7 @@ void draw_devices(const PanelSnapshot& s, DeviceForm& form, Controls& controls,
 void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out);
 void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
                       std::vector<PanelCommand>& out);
-void draw_model(const PanelSnapshot& s, std::vector<PanelCommand>& out);
+void draw_model(const PanelSnapshot& s, Controls& controls, std::vector<PanelCommand>& out);
 void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& controls,
                   std::vector<PanelCommand>& out);
 void draw_live(const PanelSnapshot& s, std::vector<PanelCommand>& out);

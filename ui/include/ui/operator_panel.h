@@ -46,7 +46,8 @@ class OperatorPanel {
   bool presenting() const;
   void set_presenting(bool on);
   // Where the controls that tools and tests press were drawn last frame, by
-  // label: tabs as "tab:Devices", items of an open list as "frame rate/30 fps".
+  // label: tabs as "tab:Devices", items of an open list as "frame rate/30 fps",
+  // the Model tab's tick box of a take as "take:<id>".
   const std::map<std::string, ScreenRect>& controls() const;
 
  private:
