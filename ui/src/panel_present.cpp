@@ -18,6 +18,10 @@ void draw_presenting(const PanelSnapshot& s, ScreenRect& face, std::vector<Panel
     FaceOrbit orbit;
     face_area(s, {avail.x, avail.y - ImGui::GetFrameHeightWithSpacing()}, face, orbit);
     send_orbit(s, orbit, out);
+    if (s.recording) {  // R records here too: it shows
+      ImGui::TextColored({1, 0.3f, 0.3f, 1}, "REC %.1f s", s.recording_s);
+      ImGui::SameLine();
+    }
     if (s.live) {
       ImGui::Text("live lip-sync, %s: latency %.0f ms (look-ahead %.0f ms)   %s",
                   s.causal ? "causal mode" : "the paper's mode", s.latency_ms, s.lookahead_ms,
