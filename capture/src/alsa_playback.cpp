@@ -20,11 +20,10 @@ AlsaPlayback::AlsaPlayback(const std::string& name, int rate_hz) {
                              ")");
   }
   snd_pcm_sw_params_t* sw = nullptr;
-  snd_pcm_sw_params_malloc(&sw);
+  snd_pcm_sw_params_alloca(&sw);
   err = snd_pcm_sw_params_current(pcm, sw);
   if (err >= 0) err = snd_pcm_sw_params_set_start_threshold(pcm, sw, 1);
   if (err >= 0) err = snd_pcm_sw_params(pcm, sw);
-  snd_pcm_sw_params_free(sw);
   if (err < 0) {
     snd_pcm_close(pcm);
     throw std::runtime_error("alsa:" + name + ": cannot set when playback starts (" +
