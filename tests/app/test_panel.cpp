@@ -190,7 +190,7 @@ void expect_face_in(const cv::Mat& shot, const json& f) {
   const int fw = f["w"].get<int>(), fh = f["h"].get<int>();
   const auto pixel = [&](int x, int y) { return shot.at<cv::Vec3b>(y, x); };  // BGR
   int skin = 0, n = 0;
-  const int across = std::min(fw, fh) * 15 / 100;  // the face is as wide as the view is tall
+  const int across = std::min(fw, fh) * 15 / 100;  // the face scales with the shorter side
   for (int y = fy + fh * 45 / 100; y < fy + fh * 55 / 100; y += 4) {
     for (int x = fx + fw / 2 - across; x < fx + fw / 2 + across; x += 4, ++n) {
       const cv::Vec3b p = pixel(x, y);
