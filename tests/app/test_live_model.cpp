@@ -6,8 +6,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 
 #include "live_session_waits.h"
 #include "synthetic_corpus.h"
@@ -54,11 +52,6 @@ bool idle(const ui::PanelSnapshot& s) {
   return s.job.empty();
 }
 
-std::string file_text(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
   app::LiveOptions o = test::quiet_simulated_rig("live-choose");
   test::SyntheticCorpusOptions corpus;  // 3 sentences x 3 repetitions, all as long
@@ -75,7 +68,8 @@ TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
     ASSERT_GT(all_frames, 9 * 100) << snap.job_log;
 
     session.handle(ui::ChooseTakes{{"s1_r1"}, false});
-    EXPECT_NE(file_text(o.session_dir / "left_out_takes.txt").find("\ns1_r1\n"), std::string::npos);
+    EXPECT_NE(test::read_text(o.session_dir / "left_out_takes.txt").find("\ns1_r1\n"),
+              std::string::npos);
     session.handle(ui::TrainModel{});
     snap = test::wait_for(
         session,
@@ -120,7 +114,7 @@ TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
     EXPECT_EQ(snap.model_summary.find("model: 8 takes (1 left out)"), 0u) << snap.model_summary;
     session.handle(ui::ChooseTakes{every, true});
   }
-  EXPECT_EQ(file_text(o.session_dir / "left_out_takes.txt").find("_r"), std::string::npos);
+  EXPECT_EQ(test::read_text(o.session_dir / "left_out_takes.txt").find("_r"), std::string::npos);
 }
 
 }  // namespace

@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
@@ -617,8 +616,7 @@ TEST(Panel, RKeyRecordsATakeThatTheModelTabCanLeaveOut) {
   s = wait_for_state(
       state, [](const json& j) { return !j["takes"][0]["chosen"].get<bool>(); }, 10s);
   EXPECT_FALSE(s["takes"][0]["chosen"].get<bool>());
-  std::ifstream left_out(dir / "session" / "left_out_takes.txt");
-  const std::string listed{std::istreambuf_iterator<char>(left_out), {}};
+  const std::string listed = test::read_text(dir / "session" / "left_out_takes.txt");
   EXPECT_NE(listed.find("\n" + id + "\n"), std::string::npos) << listed;
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0);

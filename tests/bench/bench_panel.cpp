@@ -105,8 +105,7 @@ const bool kRatios = [] {
                       "1.0 (60 fps with everything live)");
   bench::report_ratio("presenter's view (the face alone) / empty ImGui frame",
                       "BM_Panel_SimulatedRig_Live/causal:0/present:1/iterations:1/manual_time",
-                      "BM_Baseline_EmptyImGuiFrame/iterations:300/manual_time",
-                      "1.0 (60 fps)");
+                      "BM_Baseline_EmptyImGuiFrame/iterations:300/manual_time", "1.0 (60 fps)");
   return true;
 }();
 

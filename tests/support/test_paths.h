@@ -15,6 +15,8 @@ std::filesystem::path assets_dir();
 std::filesystem::path speechface_binary();
 // A fresh empty directory under the system temp dir, unique per call.
 std::filesystem::path fresh_temp_dir(const std::string& tag);
+// A file's whole text; empty when it cannot be read.
+std::string read_text(const std::filesystem::path& file);
 
 // Result of running a command through the shell.
 struct CommandResult {

@@ -120,8 +120,7 @@ TEST(Calibration, FileRoundTripAndBadFiles) {
 
   {
     // A good file with K_left cut short.
-    std::ifstream in(dir / "c.yml");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text = test::read_text(dir / "c.yml");
     const auto k = text.find("K_left");
     text = text.substr(0, k) + "K_left: [1, 2]\n" + text.substr(text.find("D_left"));
     std::ofstream(dir / "broken.yml") << text;
