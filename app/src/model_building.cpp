@@ -25,11 +25,9 @@ bool up_to_date(const std::filesystem::path& model, const std::filesystem::path&
   return true;
 }
 
-}  // namespace
-
-audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
-                                 const std::set<std::string>& left_out, bool named) {
-  audio::Corpus corpus = audio::open_corpus(dir);
+// Takes the corpus without those left out (see open_chosen_corpus).
+void leave_out(audio::Corpus& corpus, const std::filesystem::path& dir,
+               const std::set<std::string>& left_out, bool named) {
   for (const auto& id : left_out) {
     if (named && std::none_of(corpus.takes.begin(), corpus.takes.end(),
                               [&](const audio::CorpusTake& t) { return t.id == id; }))
@@ -40,6 +38,14 @@ audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
   if (corpus.takes.empty())
     throw std::runtime_error("every take of " + dir.string() +
                              " is left out: keep at least one (Model tab, or fewer --leave-out)");
+}
+
+}  // namespace
+
+audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
+                                 const std::set<std::string>& left_out, bool named) {
+  audio::Corpus corpus = audio::open_corpus(dir);
+  leave_out(corpus, dir, left_out, named);
   return corpus;
 }
 
@@ -47,8 +53,9 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
                                     const std::filesystem::path& model_dir,
                                     const std::set<std::string>& left_out) {
   std::filesystem::create_directories(model_dir);
-  const size_t all = audio::open_corpus(corpus_dir).takes.size();
-  const audio::Corpus corpus = open_chosen_corpus(corpus_dir, left_out);
+  audio::Corpus corpus = audio::open_corpus(corpus_dir);
+  const size_t all = corpus.takes.size();
+  leave_out(corpus, corpus_dir, left_out, false);
   // The takes the saved models were trained on: they are used again only for the same takes.
   std::string ids;
   for (const auto& t : corpus.takes) ids += t.id + "\n";
