@@ -118,10 +118,11 @@ class LiveSession {
   // calibration.yml, or an uncalibrated placeholder.
   void choose_calibration();
   std::filesystem::path next_take_dir(int sentence, int repetition);
-  // Whether schedule entry `i` has a complete take of this speaker in the
-  // session, and the first entry from `from` on (round the end) that has not:
-  // `from` itself when all have. mutex_ held.
-  bool recorded(int i) const;
+  // Marks the schedule entries this speaker has a complete take of in the
+  // session (recorded_), when the takes or the speaker change. mutex_ held.
+  void mark_recorded();
+  // The first entry from `from` on (round the end) not recorded yet: `from`
+  // itself when all are. mutex_ held.
   int next_unrecorded(int from) const;
   void write_take_init(const std::filesystem::path& take);
 
@@ -182,6 +183,7 @@ class LiveSession {
   bool scripted_recording_ = false;
   std::chrono::steady_clock::time_point recording_started_;
   std::vector<ui::TakeLine> takes_;
+  std::vector<bool> recorded_;      // per schedule entry: a complete take of it (mark_recorded)
   std::set<std::string> left_out_;  // takes not to track, train on or evaluate (Model tab)
   int chessboard_pairs_ = 0;
   // jobs

@@ -144,22 +144,25 @@ void LiveSession::record_take() {
   }
   const int n = static_cast<int>(schedule_.size());
   schedule_position_ = next_unrecorded((schedule_position_ + 1) % n);
-  if (recorded(schedule_position_))
+  if (recorded_[static_cast<size_t>(schedule_position_)])
     message_ += "; all " + std::to_string(n) + " takes of the script are recorded";
 }
 
-bool LiveSession::recorded(int i) const {
-  const auto& [sentence, repetition] = schedule_[static_cast<size_t>(i)];
-  return std::any_of(takes_.begin(), takes_.end(), [&](const ui::TakeLine& t) {
-    return t.status == "complete" && t.speaker == speaker_ && t.repetition == repetition &&
-           t.sentence == script_[static_cast<size_t>(sentence)];
-  });
+void LiveSession::mark_recorded() {
+  recorded_.assign(schedule_.size(), false);
+  for (size_t i = 0; i < schedule_.size(); ++i) {
+    const auto& [sentence, repetition] = schedule_[i];
+    recorded_[i] = std::any_of(takes_.begin(), takes_.end(), [&](const ui::TakeLine& t) {
+      return t.status == "complete" && t.speaker == speaker_ && t.repetition == repetition &&
+             t.sentence == script_[static_cast<size_t>(sentence)];
+    });
+  }
 }
 
 int LiveSession::next_unrecorded(int from) const {
   const int n = static_cast<int>(schedule_.size());
   for (int k = 0; k < n; ++k)
-    if (!recorded((from + k) % n)) return (from + k) % n;
+    if (!recorded_[static_cast<size_t>((from + k) % n)]) return (from + k) % n;
   return from;
 }
 
@@ -205,6 +208,7 @@ void LiveSession::refresh_takes() {
   std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   std::lock_guard lock(mutex_);
   takes_ = lines;
+  mark_recorded();
 }
 
 void LiveSession::load_left_out() {

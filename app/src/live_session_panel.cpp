@@ -102,9 +102,8 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   const auto& [sentence, rep] = schedule_[static_cast<size_t>(
       std::min<int>(schedule_position_, static_cast<int>(schedule_.size()) - 1))];
   s.prompt = script_[static_cast<size_t>(sentence)];
-  s.prompt_recorded = recorded(schedule_position_);
-  s.schedule_recorded = 0;
-  for (int i = 0; i < static_cast<int>(schedule_.size()); ++i) s.schedule_recorded += recorded(i);
+  s.prompt_recorded = recorded_[static_cast<size_t>(schedule_position_)];
+  s.schedule_recorded = static_cast<int>(std::count(recorded_.begin(), recorded_.end(), true));
   s.recording = st.recording;
   s.recording_s =
       st.recording
@@ -211,6 +210,7 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           [&](const ui::SetSpeaker& c) {
             std::lock_guard lock(mutex_);
             speaker_ = c.name.empty() ? "speaker" : c.name;
+            mark_recorded();
             schedule_position_ = next_unrecorded(0);  // this speaker's first take to record
           },
           [&](const ui::SkipPrompt& c) {
