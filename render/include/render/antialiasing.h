@@ -1,6 +1,6 @@
 // Whether a rendered face's edges are antialiased. 4× multisampling resolves
 // the geometry's edges exactly and is nearly free on a GPU; on Mesa's software
-// renderer it costs 2.5 × the frame (27 ms against 11.5 ms for the face at
+// renderer it costs 2.6 × the frame (26 ms against 9.9 ms for the face at
 // 1280×720 here, tests/bench/bench_render.cpp), and a post-process (FXAA) cost
 // as much there because llvmpipe runs every pixel through the whole shader.
 // Offline rendering always multisamples; the live face does so on a GPU and
