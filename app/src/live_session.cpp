@@ -263,6 +263,7 @@ void LiveSession::audio_loop(std::shared_ptr<CaptureSession> capture) {
       lips_audio_ns_ = slot.t_ns + static_cast<int64_t>(offset_s * 1e9);
     }
     ++lips_made_;
+    lips_made_at_ = std::chrono::steady_clock::now();
     lips_arrived_.notify_all();
   }
 }
@@ -409,6 +410,11 @@ std::array<double, 4> LiveSession::face_lips(int64_t* audio_time_ns) {
 void LiveSession::wait_for_new_lips(std::chrono::steady_clock::time_point deadline) {
   std::unique_lock lock(mutex_);
   lips_arrived_.wait_until(lock, deadline, [&] { return lips_made_ != lips_read_; });
+}
+
+bool LiveSession::lips_coming() const {
+  std::lock_guard lock(mutex_);
+  return live_ && std::chrono::steady_clock::now() - lips_made_at_ < 100ms;
 }
 
 void LiveSession::face_shown(int64_t audio_time_ns, int64_t now_ns) {

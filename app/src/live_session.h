@@ -67,6 +67,8 @@ class LiveSession {
   // returned yet arrives. The panel sleeps out its frames with it, so that live
   // its frames start as the predictions come instead of up to a frame later.
   void wait_for_new_lips(std::chrono::steady_clock::time_point deadline);
+  // True while predictions come (live lip-sync on, and one came in the last 0.1 s).
+  bool lips_coming() const;
   // Waits until a lip-sync model is loaded (the demo model is built at start on
   // the simulated rig); false on timeout.
   bool wait_for_model(double timeout_s);
@@ -163,6 +165,7 @@ class LiveSession {
   std::array<double, 4> lips_{};
   int64_t lips_audio_ns_ = 0;
   uint64_t lips_made_ = 0, lips_read_ = 0;  // predictions made, and the newest face_lips read
+  std::chrono::steady_clock::time_point lips_made_at_{};  // when the newest came
   std::condition_variable lips_arrived_;
   std::string model_summary_;
   std::deque<double> latencies_;

@@ -166,6 +166,14 @@ int run_panel(const PanelAppOptions& o) {
     window.new_frame();
     commands.clear();
     panel.draw(snap, commands);
+    const auto t_drawn = Clock::now();
+    // Live, the face waits for the next prediction, so that drawing and showing
+    // it is all that comes between the two.
+    if (session.lips_coming()) {
+      window.pace_to_news([&](Clock::time_point until) { session.wait_for_new_lips(until); });
+    } else {
+      window.pace();
+    }
     // The face, with the newest lips (read as late as can be), where the panel left room.
     const auto t_face = Clock::now();
     int64_t audio_ns = 0;
@@ -190,7 +198,7 @@ int run_panel(const PanelAppOptions& o) {
     session.face_shown(audio_ns, capture::monotonic_ns());
     cost_sum.poll_ms += ms(frame_start, t_poll);
     cost_sum.face_ms += ms(t_face, t_faced);
-    cost_sum.ui_ms += ms(t_poll, t_face) + ms(t_faced, t_ui);
+    cost_sum.ui_ms += ms(t_poll, t_drawn) + ms(t_faced, t_ui);
     cost_sum.swap_ms += ms(t_ui, t_swap);
     for (const auto& c : commands) {
       if (const auto* orbit = std::get_if<ui::OrbitFace>(&c)) {
@@ -218,8 +226,6 @@ int run_panel(const PanelAppOptions& o) {
       last_state = now;
     }
     if (last) break;
-    // Live, the next frame starts when the next prediction arrives (within this frame's 1/60 s).
-    window.pace([&](Clock::time_point until) { session.wait_for_new_lips(until); });
   }
   return 0;
 }

@@ -184,32 +184,34 @@ void PanelWindow::present() {
   g_deferred_releases.clear();
 }
 
-void PanelWindow::pace(
-    const std::function<void(std::chrono::steady_clock::time_point)>& sleep_until) {
+void PanelWindow::pace() {
   // A sleep wakes late (by up to a millisecond on a loaded machine); the next
   // frame's sleep is that much shorter, so frames that fit in 1/60 s keep
   // 60 fps instead of losing the oversleep every frame. A swap that waits for
   // the display has spent the frame already, and nothing is slept.
   using namespace std::chrono;
-  const auto budget = microseconds(16667);
-  const auto spent = steady_clock::now() - frame_start_;
-  const auto want = budget - spent - oversleep_;
+  const auto until = frame_start_ + kFrame - oversleep_;
   oversleep_ = {};
-  if (want > nanoseconds::zero()) {
-    const auto until = steady_clock::now() + want;
-    if (sleep_until) {
-      // Never more than 1 ms early: each frame moves at most that much towards
-      // the news (in a quarter second from the worst phase), and news that
-      // came during the frame cannot run frames back to back (64 fps at most).
-      std::this_thread::sleep_until(std::min(until, frame_start_ + budget - milliseconds(1)));
-      sleep_until(until);
-    } else {
-      std::this_thread::sleep_until(until);
-    }
+  if (until > steady_clock::now()) {
+    std::this_thread::sleep_until(until);
     // Woken early, it has not overslept.
     oversleep_ = std::clamp<steady_clock::duration>(
         steady_clock::now() - until, steady_clock::duration::zero(), milliseconds(2));
   }
+  frame_start_ = steady_clock::now();
+}
+
+void PanelWindow::pace_to_news(
+    const std::function<void(std::chrono::steady_clock::time_point)>& wait_for_news) {
+  // Live, something new comes every 1/60 s (a prediction), a few ms early or
+  // late. The frame goes as soon as it is there, so that drawing and showing it
+  // is all that comes between the two, whatever the phase of the two clocks; a
+  // late one is waited for up to kLate, and news in a flood (a worker
+  // catching up) does not run frames faster than one every half frame.
+  using namespace std::chrono;
+  std::this_thread::sleep_until(frame_start_ + kFrame / 2);
+  wait_for_news(frame_start_ + kFrame + kLate);
+  oversleep_ = {};
   frame_start_ = steady_clock::now();
 }
 

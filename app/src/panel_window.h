@@ -40,9 +40,15 @@ class PanelWindow {
   bool fullscreen() const;
   std::array<int, 2> size() const;  // in screen pixels
   // Sleeps out the rest of the 1/60 s frame when swapping does not wait for
-  // the display (a virtual framebuffer). `sleep_until`, when given, does the
-  // sleeping and may end it early (something new to show).
-  void pace(const std::function<void(std::chrono::steady_clock::time_point)>& sleep_until = {});
+  // the display (a virtual framebuffer).
+  void pace();
+  // Live: the frame goes when `wait_for_news` returns (something new to show
+  // has come, or the deadline it is given has passed): half a frame after the
+  // last one at the earliest, a frame and kLate after it at the latest.
+  void pace_to_news(
+      const std::function<void(std::chrono::steady_clock::time_point)>& wait_for_news);
+  static constexpr std::chrono::microseconds kFrame{16667};
+  static constexpr std::chrono::milliseconds kLate{3};
 
  private:
   GLFWwindow* window_ = nullptr;
