@@ -21,20 +21,22 @@ using namespace std::chrono_literals;
 
 namespace {
 
-// The panel's picture as RGBA: the texture layout that uploads without a
-// conversion (on Mesa's software renderer an RGB upload converts every pixel
-// on the UI thread).
-void to_rgba(const capture::Image& img, std::vector<uint8_t>& rgba) {
-  const size_t n = static_cast<size_t>(img.width) * img.height;
-  rgba.resize(n * 4);
-  const bool colour = img.format == capture::PixelFormat::kRgb8;
-  for (size_t i = 0; i < n; ++i) {
-    const uint8_t* p = img.pixels.data() + (colour ? 3 * i : i);
-    rgba[4 * i] = p[0];
-    rgba[4 * i + 1] = p[colour ? 1 : 0];
-    rgba[4 * i + 2] = p[colour ? 2 : 0];
-    rgba[4 * i + 3] = 255;
+// The panel's picture in a layout that uploads as a texture without a
+// conversion: grey as it is (one channel; the texture shows it as grey), and
+// colour as RGBA (on Mesa's software renderer an RGB upload converts every
+// pixel on the UI thread). Returns the channels: 1 or 4.
+int to_texture_layout(const capture::Image& img, std::vector<uint8_t>& out) {
+  if (img.format != capture::PixelFormat::kRgb8) {
+    out.assign(img.pixels.begin(), img.pixels.end());
+    return 1;
   }
+  const size_t n = static_cast<size_t>(img.width) * img.height;
+  out.resize(n * 4);
+  for (size_t i = 0; i < n; ++i) {
+    std::copy_n(img.pixels.data() + 3 * i, 3, out.data() + 4 * i);
+    out[4 * i + 3] = 255;
+  }
+  return 4;
 }
 
 }  // namespace
@@ -110,7 +112,8 @@ void LiveSession::post_job(const std::string& name, std::function<void()> job) {
 void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
   name_this_thread("sf-vision");
   capture::AvSlot slot = capture->slot_prototype();
-  std::vector<uint8_t> converted[2];  // the next pictures, RGBA, before they go to rgba_
+  std::vector<uint8_t> copied[2];  // the next pictures, before they go to pictures_
+  int channels[2] = {1, 1};
   int64_t last = -1;
   while (workers_running_) {
     if (!capture->ring().read_latest(slot) || slot.index == last) {
@@ -187,12 +190,13 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
       }
     }
     for (int c = 0; c < 2; ++c)  // outside the lock: the panel thread waits for none of it
-      if (slot.has_frame[c]) to_rgba(slot.frames[c].image, converted[c]);
+      if (slot.has_frame[c]) channels[c] = to_texture_layout(slot.frames[c].image, copied[c]);
     std::lock_guard lock(mutex_);
     for (int c = 0; c < 2; ++c) {
       if (!slot.has_frame[c]) continue;
       truth_[c] = std::move(truth[c]);
-      std::swap(rgba_[c], converted[c]);
+      std::swap(pictures_[c], copied[c]);
+      img_channels_[c] = channels[c];
       img_w_[c] = slot.frames[c].image.width;
       img_h_[c] = slot.frames[c].image.height;
       ++img_version_[c];
@@ -371,8 +375,11 @@ bool LiveSession::simulated() const {
 
 bool LiveSession::wait_for_model(double timeout_s) {
   std::unique_lock lock(mutex_);
-  return model_ready_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                               [&] { return paper_model_ != nullptr; });
+  // Only the simulated rig builds a model by itself (the demo model): on real
+  // devices there is none until one is trained, and nothing to wait for.
+  return model_ready_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
+    return paper_model_ != nullptr || !devices_.rig;
+  }) && paper_model_ != nullptr;
 }
 
 void LiveSession::set_models(std::shared_ptr<const audio::Predictor> paper,

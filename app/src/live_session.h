@@ -70,7 +70,7 @@ class LiveSession {
   // True while predictions come (live lip-sync on, and one came in the last 0.1 s).
   bool lips_coming() const;
   // Waits until a lip-sync model is loaded (the demo model is built at start on
-  // the simulated rig); false on timeout.
+  // the simulated rig); false on timeout, and at once on real devices.
   bool wait_for_model(double timeout_s);
   bool simulated() const;
 
@@ -146,10 +146,10 @@ class LiveSession {
   std::optional<vision::StereoCalibration> pending_calibration_;  // for the vision worker to take
   std::string calibration_summary_;
   std::deque<ui::PanelCommand> vision_commands_;
-  std::vector<uint8_t> rgba_[2];     // newest pictures, RGBA (the vision worker swaps them in)
-  std::vector<uint8_t> ui_rgba_[2];  // the ones the panel reads until snapshot() swaps them
-  uint64_t ui_version_[2] = {0, 0};  // the picture ui_rgba_ holds
-  int img_w_[2] = {0, 0}, img_h_[2] = {0, 0};
+  std::vector<uint8_t> pictures_[2];     // newest pictures (the vision worker swaps them in)
+  std::vector<uint8_t> ui_pictures_[2];  // the ones the panel reads until snapshot() swaps them
+  uint64_t ui_version_[2] = {0, 0};      // the picture ui_pictures_ holds
+  int img_w_[2] = {0, 0}, img_h_[2] = {0, 0}, img_channels_[2] = {1, 1};
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];
   std::vector<vision::Vec2> truth_[2];  // the simulated rig's marker pixels in those pictures

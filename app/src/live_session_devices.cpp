@@ -96,7 +96,7 @@ void LiveSession::close_capture() {
     devices_.sim_chessboard.reset();
     // Nothing of these devices stays on show: pictures, markers, lips.
     for (int c = 0; c < 2; ++c) {
-      rgba_[c].clear();
+      pictures_[c].clear();
       img_w_[c] = img_h_[c] = 0;
       ++img_version_[c];
       observations_[c].clear();

@@ -71,12 +71,13 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   for (int c = 0; c < 2; ++c) {
     ui::CameraImage& v = s.views[c];
     if (ui_version_[c] != img_version_[c]) {  // a new picture: the two buffers change places
-      std::swap(ui_rgba_[c], rgba_[c]);
+      std::swap(ui_pictures_[c], pictures_[c]);
       ui_version_[c] = img_version_[c];
     }
     v.width = img_w_[c];
     v.height = img_h_[c];
-    v.rgba = ui_rgba_[c].empty() ? nullptr : ui_rgba_[c].data();
+    v.pixels = ui_pictures_[c].empty() ? nullptr : ui_pictures_[c].data();
+    v.channels = img_channels_[c];
     v.version = img_version_[c];
     v.markers.clear();
     for (const auto& o : observations_[c]) {

@@ -23,8 +23,9 @@ TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
   const app::LiveOptions o = quiet_simulated_rig("live-calibration");
   app::LiveSession session(o);
   ui::PanelSnapshot snap = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.views[0].rgba && s.views[1].rgba; }, 30s);
-  ASSERT_TRUE(snap.views[0].rgba && snap.views[1].rgba) << "the virtual cameras show nothing";
+      session, [](const ui::PanelSnapshot& s) { return s.views[0].pixels && s.views[1].pixels; },
+      30s);
+  ASSERT_TRUE(snap.views[0].pixels && snap.views[1].pixels) << "the virtual cameras show nothing";
   const vision::HeldChessboard board;
   EXPECT_EQ(snap.board_cols, board.inner_cols);
   EXPECT_DOUBLE_EQ(snap.board_square_mm, board.square_mm);

@@ -31,7 +31,7 @@ bool streaming_at(const ui::PanelSnapshot& s, double fps) {
   if (s.devices_changing || !s.devices_running || s.cameras.size() != 2) return false;
   for (const auto& c : s.cameras)
     if (!c.running || std::abs(c.fps - fps) > 0.1 * fps) return false;
-  return s.views[0].rgba && s.views[1].rgba;
+  return s.views[0].pixels && s.views[1].pixels;
 }
 
 // The Devices tab's exposure and gain, through the session to the virtual
@@ -138,7 +138,7 @@ TEST(LiveDevices, SwitchingFrameRateStoppingAndStartingKeepTheSessionRunning) {
       session, [](const ui::PanelSnapshot& s) { return settled(s) && !s.devices_running; }, 30s);
   ASSERT_FALSE(snap.devices_running);
   EXPECT_TRUE(snap.cameras.empty());
-  EXPECT_EQ(snap.views[0].rgba, nullptr);
+  EXPECT_EQ(snap.views[0].pixels, nullptr);
   session.handle(ui::StartRecording{});
   session.snapshot(snap);
   EXPECT_EQ(snap.message, "the devices are stopped: Start them first");
@@ -193,7 +193,7 @@ TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
       session, [&](const ui::PanelSnapshot& s) { return s.cameras[0].frames >= frames + 60; }, 30s);
   EXPECT_TRUE(snap.cameras[0].running);
   EXPECT_GE(snap.cameras[0].frames, frames + 60) << "the live camera stopped with the dead one";
-  EXPECT_FALSE(snap.views[0].rgba == nullptr);
+  EXPECT_FALSE(snap.views[0].pixels == nullptr);
 }
 
 }  // namespace

@@ -262,6 +262,50 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   EXPECT_LT(s["latency_ms"].get<double>(), lookahead + 250);
 }
 
+// On a real GigE Vision camera (arv-fake-gv-camera, Mono8) with no microphone:
+// the demo does not wait for a model (only the simulated rig builds one by
+// itself), and the grey picture shows as grey, its one channel in all three.
+TEST(Panel, DemoOnAGreyGigECameraShowsItsPictureWithoutWaitingForAModel) {
+  REQUIRE_DISPLAY();
+  auto camera = test::start_fake_gige_camera(23);
+  if (!camera) GTEST_SKIP() << "arv-fake-gv-camera-0.8 or a loopback alias (root) unavailable";
+  const auto dir = test::fresh_temp_dir("panel-gige");
+  const auto start = std::chrono::steady_clock::now();
+  const auto r =
+      test::run_command(test::speechface_binary().string() +
+                        " demo --camera aravis:127.0.0.23 --mic none --frames 120 --screenshot " +
+                        (dir / "panel.png").string() + " --state " + (dir / "state.json").string() +
+                        " --session " + (dir / "session").string());
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_LT(took_s, 40) << "the demo waited for a model (60 s) that real devices never build";
+  const json s = read_state(dir / "state.json");
+  ASSERT_FALSE(s.is_null());
+  EXPECT_FALSE(s["simulated"].get<bool>());
+  ASSERT_EQ(s["cameras"].size(), 1u);
+  EXPECT_TRUE(s["cameras"][0]["running"].get<bool>()) << s["cameras"][0];
+  const cv::Mat shot = cv::imread((dir / "panel.png").string(), cv::IMREAD_COLOR);  // BGR
+  ASSERT_FALSE(shot.empty());
+  const json& v = s["views"][0];
+  const cv::Rect view(v["x"].get<int>() + 3, v["y"].get<int>() + 3, v["w"].get<int>() - 6,
+                      v["h"].get<int>() - 6);
+  ASSERT_GT(view.width, 200);
+  ASSERT_GT(view.height, 150);
+  int not_grey = 0, darkest = 255, brightest = 0;
+  for (int y = view.y; y < view.y + view.height; ++y) {
+    for (int x = view.x; x < view.x + view.width; ++x) {
+      const cv::Vec3b p = shot.at<cv::Vec3b>(y, x);
+      if (std::abs(p[0] - p[1]) > 1 || std::abs(p[1] - p[2]) > 1) ++not_grey;
+      darkest = std::min<int>(darkest, p[1]);
+      brightest = std::max<int>(brightest, p[1]);
+    }
+  }
+  EXPECT_EQ(not_grey, 0) << "the grey picture is shown in colour";
+  EXPECT_LT(darkest, 60) << "the camera's test pattern (a grey ramp) is not in the view";
+  EXPECT_GT(brightest, 190) << "the camera's test pattern (a grey ramp) is not in the view";
+}
+
 TEST(Panel, OperatorClicksMarkersIntoPlace) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-click");

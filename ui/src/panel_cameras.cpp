@@ -17,7 +17,7 @@ namespace speechface::ui::detail {
 namespace {
 
 void upload(CameraViewState& v, const CameraImage& img) {
-  if (!img.rgba || img.version == v.uploaded_version) return;
+  if (!img.pixels || img.version == v.uploaded_version) return;
   if (!v.texture) {
     glGenTextures(1, &v.texture);
     glBindTexture(GL_TEXTURE_2D, v.texture);
@@ -26,14 +26,21 @@ void upload(CameraViewState& v, const CameraImage& img) {
   }
   glBindTexture(GL_TEXTURE_2D, v.texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  if (v.tex_w != img.width || v.tex_h != img.height) {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 img.rgba);
+  const bool grey = img.channels == 1;
+  const GLenum format = grey ? GL_RED : GL_RGBA;
+  if (v.tex_w != img.width || v.tex_h != img.height || v.tex_channels != img.channels) {
+    glTexImage2D(GL_TEXTURE_2D, 0, grey ? GL_R8 : GL_RGBA8, img.width, img.height, 0, format,
+                 GL_UNSIGNED_BYTE, img.pixels);
+    // A grey picture (a quarter of the bytes to upload) shows its one channel as grey.
+    const GLint swizzle[4] = {GL_RED, grey ? GL_RED : GL_GREEN, grey ? GL_RED : GL_BLUE,
+                              grey ? GL_ONE : GL_ALPHA};
+    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
     v.tex_w = img.width;
     v.tex_h = img.height;
+    v.tex_channels = img.channels;
   } else {
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                    img.rgba);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, format, GL_UNSIGNED_BYTE,
+                    img.pixels);
   }
   v.uploaded_version = img.version;
 }

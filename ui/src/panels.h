@@ -14,7 +14,7 @@ namespace speechface::ui::detail {
 struct CameraViewState {
   unsigned texture = 0;
   uint64_t uploaded_version = UINT64_MAX;
-  int tex_w = 0, tex_h = 0;
+  int tex_w = 0, tex_h = 0, tex_channels = 0;
   ScreenRect rect;
   float scale = 1;          // screen pixels per image pixel, zoom included
   float zoom = 1;           // 1: the whole picture; the wheel zooms in up to 8 times

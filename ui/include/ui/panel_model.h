@@ -37,8 +37,11 @@ struct MarkerView {
 
 struct CameraImage {
   int width = 0, height = 0;
-  const uint8_t* rgba = nullptr;  // valid during the frame; nullptr when there is no picture
-  uint64_t version = 0;           // changes when the picture does
+  // Rows of width × channels bytes: grey (1 channel) or RGBA (4); valid
+  // during the frame; nullptr when there is no picture.
+  const uint8_t* pixels = nullptr;
+  int channels = 1;
+  uint64_t version = 0;  // changes when the picture does
   std::vector<MarkerView> markers;
   std::vector<MarkerView> truth;  // the simulated rig's true marker centres (else empty)
 };
