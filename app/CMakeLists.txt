@@ -40,6 +40,7 @@ add_library(speechface_app STATIC
   src/model_building.cpp
   src/panel_app.cpp
   src/panel_window.cpp
+  src/playback_delay.cpp
   src/thread_name.cpp
   src/cmd_train.cpp
   src/evaluation_report.cpp

@@ -12,6 +12,7 @@
 #include "capture/sentence_script.h"
 #include "model_building.h"
 #include "overloaded.h"
+#include "playback_delay.h"
 #include "thread_name.h"
 #include "vision/marker_snap.h"
 
@@ -335,14 +336,7 @@ void LiveSession::playback_loop() {
       // gone. What is queued again, here and in the device, is made up to the
       // delay with silence, or cut to it, so that sound and face meet again.
       std::lock_guard lock(mutex_);
-      const int64_t short_by =
-          output_delay - out->queued() - static_cast<int64_t>(playback_.size());
-      if (short_by > 0) {
-        playback_.insert(playback_.begin(), static_cast<size_t>(short_by), 0);
-      } else {
-        playback_.erase(playback_.begin(),
-                        playback_.begin() + std::min<int64_t>(-short_by, playback_.size()));
-      }
+      restore_playback_delay(playback_, out->queued(), output_delay);
       audio_out_status_ = "audio out: ran dry " + std::to_string(out->underruns()) +
                           " times, delayed " + std::to_string(output_delay * 1000 / 16000) +
                           " ms again on alsa:" + options_.audio_out;

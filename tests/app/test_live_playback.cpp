@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -16,6 +17,7 @@
 
 #include "capture/frame.h"
 #include "live_session_waits.h"
+#include "playback_delay.h"
 #include "raw_pcm.h"
 
 namespace speechface {
@@ -101,6 +103,36 @@ TEST(LivePlayback, TheSpeechPlaysOnTheChosenDeviceBehindByTheFacesLag) {
   int loud = 0;
   for (size_t i = delay; i < out.size(); ++i) loud += std::abs(out[i]) > 1000;
   EXPECT_GT(loud, 1000) << "no speech came out";
+}
+
+// After the output ran dry, what is queued (here and in the device) is the
+// delay again: silence before what waits, or its oldest samples dropped. (No
+// device here runs dry: ALSA's null and file devices have no clock.)
+TEST(LivePlayback, AnOutputThatRanDryGetsItsDelayBack) {
+  const auto queue = [](int first, int n) {
+    std::deque<int16_t> q;
+    for (int i = 0; i < n; ++i) q.push_back(static_cast<int16_t>(first + i));
+    return q;
+  };
+  // The device played everything: 900 samples of silence, then the 100 waiting.
+  std::deque<int16_t> pending = queue(1, 100);
+  app::restore_playback_delay(pending, 0, 1000);
+  ASSERT_EQ(pending.size(), 1000u);
+  for (size_t i = 0; i < 900; ++i) ASSERT_EQ(pending[i], 0) << i;
+  for (size_t i = 900; i < 1000; ++i) ASSERT_EQ(pending[i], static_cast<int16_t>(i - 899)) << i;
+  // Behind by more than the delay (a burst came while it was held up): the
+  // oldest 300 waiting go, the newest 200 stay.
+  pending = queue(1, 500);
+  app::restore_playback_delay(pending, 800, 1000);
+  EXPECT_EQ(pending, queue(301, 200));
+  // The device alone holds more than the delay: nothing more waits.
+  pending = queue(1, 100);
+  app::restore_playback_delay(pending, 1200, 1000);
+  EXPECT_TRUE(pending.empty());
+  // On time: as it was.
+  pending = queue(1, 400);
+  app::restore_playback_delay(pending, 600, 1000);
+  EXPECT_EQ(pending, queue(1, 400));
 }
 
 // A device that cannot be opened: the panel says which and how to choose
