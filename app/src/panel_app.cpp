@@ -50,6 +50,13 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["truth"] = nlohmann::json::array();
   for (int c = 0; c < 2; ++c) {
     const ui::ViewPlacement v = panel.view(c);
+    nlohmann::json labels = nlohmann::json::array();
+    for (const auto& l : v.labels)
+      labels.push_back({{"marker", l.marker},
+                        {"x", l.rect.x},
+                        {"y", l.rect.y},
+                        {"w", l.rect.w},
+                        {"h", l.rect.h}});
     j["views"].push_back({{"x", v.rect.x},
                           {"y", v.rect.y},
                           {"w", v.rect.w},
@@ -58,7 +65,8 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
                           {"image_x0", v.image_x0},
                           {"image_y0", v.image_y0},
                           {"image_width", s.views[c].width},
-                          {"image_height", s.views[c].height}});
+                          {"image_height", s.views[c].height},
+                          {"labels", labels}});
     nlohmann::json m = nlohmann::json::array();
     for (const auto& mk : s.views[c].markers)
       m.push_back({{"state", mk.state}, {"x", mk.x}, {"y", mk.y}, {"confidence", mk.confidence}});

@@ -29,7 +29,7 @@ OperatorPanel::~OperatorPanel() {
 
 ViewPlacement OperatorPanel::view(int c) const {
   const detail::CameraViewState& v = impl_->views[c];
-  return {v.rect, v.scale, v.x0, v.y0};
+  return {v.rect, v.scale, v.x0, v.y0, v.labels};
 }
 ScreenRect OperatorPanel::face_rect() const {
   return impl_->face;

@@ -45,6 +45,10 @@ void upload(CameraViewState& v, const CameraImage& img) {
   v.uploaded_version = img.version;
 }
 
+ImU32 marker_colour(bool lost) {
+  return lost ? IM_COL32(255, 60, 60, 255) : IM_COL32(80, 255, 120, 220);
+}
+
 // The picture around (mx, my) in image pixels, magnified, with a cross hair
 // where a click would go.
 void loupe(const CameraViewState& v, const CameraImage& img, float mx, float my, const char* text) {
@@ -145,26 +149,64 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
       dl->AddLine({p.x, p.y - 3}, {p.x, p.y + 3}, IM_COL32(255, 255, 255, 200));
     }
   }
-  // Markers, each labelled with its feature point and confidence (a lost one
-  // always, in red, so it is found and placed again).
+  // Markers, each labelled with its feature point and confidence where the
+  // label has room: one that would lie on another label is left out (zoom in,
+  // or hover the marker, for it). A lost marker's label (red, so it is found
+  // and placed again) comes first, then the one under the mouse.
   int near = -1;
   float near_d = 8.0f / v.scale;
   for (size_t m = 0; m < img.markers.size(); ++m) {
     const MarkerView& mk = img.markers[m];
     if (mk.state == 0) continue;
     const bool lost = mk.state == 2;
-    const ImVec2 p = on_screen(mk.x, mk.y);
-    const ImU32 col = lost ? IM_COL32(255, 60, 60, 255) : IM_COL32(80, 255, 120, 220);
-    dl->AddCircle(p, lost ? 7.0f : 4.5f, col, 12, lost ? 2.5f : 1.5f);
-    if ((v.show_labels || lost) && m < s.marker_names.size()) {
-      char label[48];
-      std::snprintf(label, sizeof label, "%s %.2f",
-                    s.marker_names[m].substr(0, s.marker_names[m].find(' ')).c_str(),
-                    mk.confidence);
-      dl->AddText({p.x + 5, p.y - 6}, col, label);
-    }
+    dl->AddCircle(on_screen(mk.x, mk.y), lost ? 7.0f : 4.5f, marker_colour(lost), 12,
+                  lost ? 2.5f : 1.5f);
     const float d = std::hypot(mk.x - mx, mk.y - my);
     if (d < near_d) near_d = d, near = static_cast<int>(m);
+  }
+  std::vector<int> order;
+  for (size_t m = 0; m < img.markers.size() && m < s.marker_names.size(); ++m) {
+    const int state = img.markers[m].state;
+    if (state == 2 || (state == 1 && v.show_labels)) order.push_back(static_cast<int>(m));
+  }
+  const auto rank = [&](int m) {
+    return img.markers[static_cast<size_t>(m)].state == 2 ? 0 : m == near ? 1 : 2;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rank(a) < rank(b); });
+  // Where a label may go: right of its marker, left, above or below; the first
+  // that covers no other label and no other marker.
+  const auto overlap = [](const ScreenRect& a, const ScreenRect& b) {
+    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+  };
+  std::vector<ScreenRect> circles(img.markers.size());
+  for (size_t m = 0; m < img.markers.size(); ++m) {
+    const ImVec2 p = on_screen(img.markers[m].x, img.markers[m].y);
+    circles[m] = {p.x - 5, p.y - 5, 10, 10};
+  }
+  v.labels.clear();
+  for (const int m : order) {
+    const MarkerView& mk = img.markers[static_cast<size_t>(m)];
+    const std::string& name = s.marker_names[static_cast<size_t>(m)];
+    char label[48];
+    std::snprintf(label, sizeof label, "%s %.2f", name.substr(0, name.find(' ')).c_str(),
+                  mk.confidence);
+    const ImVec2 p = on_screen(mk.x, mk.y);
+    const ImVec2 t = ImGui::CalcTextSize(label);
+    const ScreenRect places[4] = {{p.x + 7, p.y - t.y / 2, t.x, t.y},
+                                  {p.x - 7 - t.x, p.y - t.y / 2, t.x, t.y},
+                                  {p.x - t.x / 2, p.y - 6 - t.y, t.x, t.y},
+                                  {p.x - t.x / 2, p.y + 6, t.x, t.y}};
+    for (const ScreenRect& r : places) {
+      bool free = std::none_of(v.labels.begin(), v.labels.end(),
+                               [&](const MarkerLabel& o) { return overlap(r, o.rect); });
+      for (size_t o = 0; free && o < img.markers.size(); ++o)
+        free = static_cast<int>(o) == m || img.markers[o].state == 0 || !overlap(r, circles[o]);
+      if (!free) continue;
+      dl->AddRectFilled({r.x - 1, r.y}, {r.x + r.w + 1, r.y + r.h}, IM_COL32(0, 0, 0, 150));
+      dl->AddText({r.x, r.y}, marker_colour(mk.state == 2), label);
+      v.labels.push_back({m, r});
+      break;
+    }
   }
   char tip[160] = "";
   if (near >= 0) {
@@ -226,6 +268,10 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
   if (ImGui::SmallButton("Clear markers")) out.push_back(ClearMarkers{});
   ImGui::SameLine();
   if (ImGui::Checkbox("labels", &views[0].show_labels)) views[1].show_labels = views[0].show_labels;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Each marker's feature point and confidence where there is room beside it;\n"
+        "zoom in, or hold the mouse over a marker, for the others");
   ImGui::SameLine();
   if (views[0].zoom > 1 || views[1].zoom > 1) {
     if (ImGui::SmallButton("Whole pictures")) {

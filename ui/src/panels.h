@@ -16,13 +16,14 @@ struct CameraViewState {
   uint64_t uploaded_version = UINT64_MAX;
   int tex_w = 0, tex_h = 0, tex_channels = 0;
   ScreenRect rect;
-  float scale = 1;          // screen pixels per image pixel, zoom included
-  float zoom = 1;           // 1: the whole picture; the wheel zooms in up to 8 times
-  float x0 = 0, y0 = 0;     // the image pixel at the view's top left corner
-  bool panning = false;     // the right button drags the picture
-  int dragging = -1;        // marker being dragged
-  bool show_truth = false;  // the simulated rig's true marker centres, as crosses
-  bool show_labels = true;  // each marker's feature point and confidence
+  float scale = 1;                  // screen pixels per image pixel, zoom included
+  float zoom = 1;                   // 1: the whole picture; the wheel zooms in up to 8 times
+  float x0 = 0, y0 = 0;             // the image pixel at the view's top left corner
+  bool panning = false;             // the right button drags the picture
+  int dragging = -1;                // marker being dragged
+  bool show_truth = false;          // the simulated rig's true marker centres, as crosses
+  bool show_labels = true;          // each marker's feature point and confidence
+  std::vector<MarkerLabel> labels;  // drawn last frame, none on another
 };
 
 // What the operator typed into the calibration form.

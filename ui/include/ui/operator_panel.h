@@ -22,10 +22,16 @@ struct ScreenRect {
 // Where a camera view was drawn and which part of the picture it shows: image
 // pixel (x, y) is at screen (rect.x + (x - image_x0) * scale, rect.y + (y -
 // image_y0) * scale). Zoomed out fully, image_x0 = image_y0 = 0.
+struct MarkerLabel {
+  int marker = 0;
+  ScreenRect rect;
+};
+
 struct ViewPlacement {
   ScreenRect rect;
   float scale = 1;  // screen pixels per image pixel
   float image_x0 = 0, image_y0 = 0;
+  std::vector<MarkerLabel> labels;  // the labels drawn, none on another
 };
 
 class OperatorPanel {
