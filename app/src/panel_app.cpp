@@ -176,12 +176,10 @@ int run_panel(const PanelAppOptions& o) {
     panel.draw(snap, commands);
     const auto t_drawn = Clock::now();
     // Live, the face waits for the next prediction, so that drawing and showing
-    // it is all that comes between the two.
-    if (session.lips_coming()) {
-      window.pace_to_news([&](Clock::time_point until) { session.wait_for_new_lips(until); });
-    } else {
-      window.pace();
-    }
+    // it is all that comes between the two; otherwise the frame is paced at its
+    // end, so that the next one starts with the newest input.
+    const bool live = session.lips_coming();
+    if (live) window.pace_to_news([&](Clock::time_point t) { session.wait_for_new_lips(t); });
     // The face, with the newest lips (read as late as can be), where the panel left room.
     const auto t_face = Clock::now();
     int64_t audio_ns = 0;
@@ -234,6 +232,7 @@ int run_panel(const PanelAppOptions& o) {
       last_state = now;
     }
     if (last) break;
+    if (!live) window.pace();
   }
   return 0;
 }
