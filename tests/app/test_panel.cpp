@@ -629,6 +629,15 @@ TEST(Panel, PresentShowsTheFaceAloneAndEscBringsThePanelBack) {
   ASSERT_FALSE(shot.empty());
   ASSERT_GT(p["face"]["w"].get<int>(), 1500);
   expect_face_in(shot, p["face"]);
+  // The presenter sees whether the microphone hears: its level, or that there is none.
+  EXPECT_TRUE(p["controls"].contains("mic level")) << p["controls"];
+  const auto deaf = test::run_command(
+      test::speechface_binary().string() + " demo --present --mic none --frames 30 --state " +
+      (dir / "deaf.json").string() + " --session " + (dir / "session").string());
+  ASSERT_EQ(deaf.exit_code, 0) << deaf.out;
+  const json d = read_state(dir / "deaf.json");
+  EXPECT_TRUE(d["controls"].contains("no microphone")) << d["controls"];
+  EXPECT_FALSE(d["controls"].contains("mic level")) << d["controls"];
 }
 
 TEST(Panel, RKeyRecordsATakeThatTheModelTabCanLeaveOut) {

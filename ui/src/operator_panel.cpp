@@ -72,7 +72,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
   impl_->controls.clear();
   impl_->face = {};
   if (impl_->presenting) {
-    detail::draw_presenting(s, impl_->face, out);
+    detail::draw_presenting(s, impl_->face, impl_->controls, out);
     return;
   }
   const ImVec2 size = ImGui::GetIO().DisplaySize;

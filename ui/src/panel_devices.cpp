@@ -47,6 +47,17 @@ void camera_controls(const DeviceLine& d, int camera, std::vector<PanelCommand>&
   ImGui::PopID();
 }
 
+}  // namespace
+
+void level_meter(const PanelSnapshot& s, float width) {
+  const float level = static_cast<float>(std::clamp((s.audio_level_db + 60.0) / 60.0, 0.0, 1.0));
+  char label[32];
+  std::snprintf(label, sizeof label, "%.0f dBFS", s.audio_level_db);
+  ImGui::ProgressBar(level, {width, 0}, label);
+}
+
+namespace {
+
 void device_row(const DeviceLine& d, bool camera) {
   ImGui::TextColored(d.running ? kOk : kBad, "%s %s", d.running ? "[on] " : "[off]", d.id.c_str());
   if (camera) {
@@ -80,11 +91,7 @@ void devices_in_use(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
   ImGui::Spacing();
   ImGui::Text("Microphone");
   device_row(s.microphone, false);
-  // Level meter: -60..0 dBFS.
-  const float level = static_cast<float>(std::clamp((s.audio_level_db + 60.0) / 60.0, 0.0, 1.0));
-  char label[32];
-  std::snprintf(label, sizeof label, "%.0f dBFS", s.audio_level_db);
-  ImGui::ProgressBar(level, {-1, 0}, label);
+  level_meter(s, -1);
   ImGui::Text("audio clock drift %.1f ppm", s.drift_ppm);
 }
 

@@ -1,12 +1,14 @@
 // The presenter's view: the face alone, filling the window, for an audience,
-// with one status line (the mode and the latency) under it.
+// with one status line under it: whether the microphone hears (its level), the
+// mode and the latency.
 #include <imgui.h>
 
 #include "panels.h"
 
 namespace speechface::ui::detail {
 
-void draw_presenting(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out) {
+void draw_presenting(const PanelSnapshot& s, ScreenRect& face, Controls& controls,
+                     std::vector<PanelCommand>& out) {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos({0, 0});
   ImGui::SetNextWindowSize(size);
@@ -18,10 +20,23 @@ void draw_presenting(const PanelSnapshot& s, ScreenRect& face, std::vector<Panel
     FaceOrbit orbit;
     face_area(s, {avail.x, avail.y - ImGui::GetFrameHeightWithSpacing()}, face, orbit);
     send_orbit(s, orbit, out);
+    ImGui::AlignTextToFramePadding();  // the line's text level with the level bar
     if (s.recording) {  // R records here too: it shows
       ImGui::TextColored({1, 0.3f, 0.3f, 1}, "REC %.1f s", s.recording_s);
       ImGui::SameLine();
     }
+    // The face follows only a voice the microphone hears: the presenter sees it does.
+    if (s.microphone.running) {
+      ImGui::TextUnformatted("mic");
+      ImGui::SameLine();
+      level_meter(s, 110);
+      mark_control(controls, "mic level");
+    } else {
+      ImGui::TextColored({1, 0.3f, 0.3f, 1}, "no microphone%s%s: the face cannot follow a voice",
+                         s.microphone.error.empty() ? "" : ": ", s.microphone.error.c_str());
+      mark_control(controls, "no microphone");
+    }
+    ImGui::SameLine();
     if (s.live) {
       ImGui::Text("live lip-sync, %s: latency %.0f ms (look-ahead %.0f ms)   %s",
                   s.causal ? "causal mode" : "the paper's mode", s.latency_ms, s.lookahead_ms,

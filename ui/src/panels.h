@@ -70,7 +70,10 @@ void send_orbit(const PanelSnapshot& s, const FaceOrbit& orbit, std::vector<Pane
 // The Face window: the face, its view's sliders, and the button that sets `presenting`.
 void draw_face(const PanelSnapshot& s, ScreenRect& face, Controls& controls,
                std::vector<PanelCommand>& out, bool& presenting);
+// The microphone's level, -60..0 dBFS, as a bar `width` wide (-1: all there is).
+void level_meter(const PanelSnapshot& s, float width);
 // The presenter's view: the face filling the window, and a status line.
-void draw_presenting(const PanelSnapshot& s, ScreenRect& face, std::vector<PanelCommand>& out);
+void draw_presenting(const PanelSnapshot& s, ScreenRect& face, Controls& controls,
+                     std::vector<PanelCommand>& out);
 
 }  // namespace speechface::ui::detail
