@@ -251,7 +251,8 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   }
   EXPECT_TRUE(s["measured_valid"].get<bool>());
   // Labels go where they lie on no other label and no other marker; at this
-  // size most of the 27 find room (the inner lips' need a zoom or the mouse).
+  // size most of the 27 find room (the inner lips' need a zoom or the mouse). A
+  // lost marker's label is drawn, room or not.
   const auto overlap = [](const json& a, double bx, double by, double bw, double bh) {
     const double ax = a["x"].get<double>(), ay = a["y"].get<double>();
     return ax < bx + bw && bx < ax + a["w"].get<double>() && ay < by + bh &&
@@ -260,12 +261,18 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   for (int c = 0; c < 2; ++c) {
     const json& labels = s["views"][c]["labels"];
     EXPECT_GE(labels.size(), 12u) << "camera " << c;
+    const auto lost = [&](const json& label) {
+      return s["markers"][c][label["marker"].get<int>()]["state"] == 2;
+    };
     for (size_t i = 0; i < labels.size(); ++i) {
-      for (size_t j = i + 1; j < labels.size(); ++j)
+      if (lost(labels[i])) continue;
+      for (size_t j = i + 1; j < labels.size(); ++j) {
+        if (lost(labels[j])) continue;
         EXPECT_FALSE(overlap(labels[i], labels[j]["x"].get<double>(), labels[j]["y"].get<double>(),
                              labels[j]["w"].get<double>(), labels[j]["h"].get<double>()))
             << "camera " << c << ": labels of markers " << labels[i]["marker"] << " and "
             << labels[j]["marker"] << " overlap";
+      }
       for (int m = 0; m < 27; ++m) {
         if (m == labels[i]["marker"].get<int>() || s["markers"][c][m]["state"] == 0) continue;
         const auto [px, py] = screen_of(s, c, s["markers"][c][m]["x"].get<double>(),

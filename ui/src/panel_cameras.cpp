@@ -150,9 +150,10 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
     }
   }
   // Markers, each labelled with its feature point and confidence where the
-  // label has room: one that would lie on another label is left out (zoom in,
-  // or hover the marker, for it). A lost marker's label (red, so it is found
-  // and placed again) comes first, then the one under the mouse.
+  // label has room in the view, on no other label and no other marker; the
+  // others go without (zoom in, or hover the marker, for them). A lost
+  // marker's label (red, so it is found and placed again) comes first, room or
+  // not, then the one under the mouse.
   int near = -1;
   float near_d = 8.0f / v.scale;
   for (size_t m = 0; m < img.markers.size(); ++m) {
@@ -174,7 +175,7 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rank(a) < rank(b); });
   // Where a label may go: right of its marker, left, above or below; the first
-  // that covers no other label and no other marker.
+  // inside the view that covers no other label and no other marker.
   const auto overlap = [](const ScreenRect& a, const ScreenRect& b) {
     return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
   };
@@ -196,14 +197,16 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
                                   {p.x - 7 - t.x, p.y - t.y / 2, t.x, t.y},
                                   {p.x - t.x / 2, p.y - 6 - t.y, t.x, t.y},
                                   {p.x - t.x / 2, p.y + 6, t.x, t.y}};
+    const bool lost = mk.state == 2;
     for (const ScreenRect& r : places) {
-      bool free = std::none_of(v.labels.begin(), v.labels.end(),
+      bool free = r.x >= origin.x && r.y >= origin.y && r.x + r.w <= far.x && r.y + r.h <= far.y &&
+                  std::none_of(v.labels.begin(), v.labels.end(),
                                [&](const MarkerLabel& o) { return overlap(r, o.rect); });
       for (size_t o = 0; free && o < img.markers.size(); ++o)
         free = static_cast<int>(o) == m || img.markers[o].state == 0 || !overlap(r, circles[o]);
-      if (!free) continue;
+      if (!free && !(lost && &r == &places[3])) continue;  // a lost one's goes below at the last
       dl->AddRectFilled({r.x - 1, r.y}, {r.x + r.w + 1, r.y + r.h}, IM_COL32(0, 0, 0, 150));
-      dl->AddText({r.x, r.y}, marker_colour(mk.state == 2), label);
+      dl->AddText({r.x, r.y}, marker_colour(lost), label);
       v.labels.push_back({m, r});
       break;
     }

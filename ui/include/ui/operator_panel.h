@@ -19,13 +19,15 @@ struct ScreenRect {
   float x = 0, y = 0, w = 0, h = 0;
 };
 
-// Where a camera view was drawn and which part of the picture it shows: image
-// pixel (x, y) is at screen (rect.x + (x - image_x0) * scale, rect.y + (y -
-// image_y0) * scale). Zoomed out fully, image_x0 = image_y0 = 0.
+// A marker's label as drawn on a camera view (screen pixels).
 struct MarkerLabel {
   int marker = 0;
   ScreenRect rect;
 };
+
+// Where a camera view was drawn and which part of the picture it shows: image
+// pixel (x, y) is at screen (rect.x + (x - image_x0) * scale, rect.y + (y -
+// image_y0) * scale). Zoomed out fully, image_x0 = image_y0 = 0.
 
 struct ViewPlacement {
   ScreenRect rect;
