@@ -64,8 +64,8 @@ class LiveSession {
   // The panel drew a frame showing audio of `audio_time_ns` at `now_ns`.
   void face_shown(int64_t audio_time_ns, int64_t now_ns);
   // Waits until `deadline`, or less: until a prediction face_lips has not
-  // returned yet arrives. The panel sleeps out its frames with it, so that live
-  // its frames start as the predictions come instead of up to a frame later.
+  // returned yet arrives. Live, the panel waits with it before it draws the
+  // face, so that the face is drawn as a prediction comes, not up to a frame later.
   void wait_for_new_lips(std::chrono::steady_clock::time_point deadline);
   // True while predictions come (live lip-sync on, and one came in the last 0.1 s).
   bool lips_coming() const;

@@ -1,7 +1,8 @@
 // The panel's window: GLFW + OpenGL 3.3 core + Dear ImGui on the calling
 // (main) thread, paced to 60 frames a second, closed by its close button,
 // Ctrl-C or SIGTERM. A frame: poll(), draw GL and ImGui between new_frame()
-// and render(), then present() and pace().
+// and render(), then present() and pace(); live, pace_to_news() before
+// render() instead, so that what comes is drawn at once.
 #pragma once
 
 #include <array>
