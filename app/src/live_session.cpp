@@ -115,6 +115,9 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
   capture::AvSlot slot = capture->slot_prototype();
   std::vector<uint8_t> copied[2];  // the next pictures, before they go to pictures_
   int channels[2] = {1, 1};
+  // Clicks that came with a slot that had no picture from their camera (an
+  // unpaired slot, on a loaded machine), and the time of that slot.
+  std::deque<std::pair<ui::PlaceMarker, int64_t>> waiting;
   int64_t last = -1;
   while (workers_running_) {
     if (!capture->ring().read_latest(slot) || slot.index == last) {
@@ -131,20 +134,41 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
         pending_calibration_.reset();
       }
     }
+    // Places a clicked marker on this slot's picture; false when the slot has none
+    // from its camera.
+    const auto place = [&](const ui::PlaceMarker& p) {
+      if (p.camera < 0 || p.camera > 1) return true;
+      if (!slot.has_frame[p.camera]) return false;
+      try {
+        const capture::Image& img = slot.frames[p.camera].image;
+        vision::Vec2 at{p.x, p.y};
+        if (!p.exact) at = vision::snap_to_marker(img, at).value_or(at);
+        tracker_->place(p.camera, p.marker, at, img);
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mutex_);
+        message_ = e.what();
+      }
+      return true;
+    };
+    // A click waits for its camera's next picture, up to half a second; then the
+    // operator is told, never left wondering where the click went.
+    for (auto it = waiting.begin(); it != waiting.end();) {
+      if (place(it->first)) {
+        it = waiting.erase(it);
+      } else if (slot.t_ns - it->second > 500'000'000) {
+        std::lock_guard lock(mutex_);
+        message_ = "camera " + std::to_string(it->first.camera) +
+                   " sent no picture for half a second: the click was not placed; check the "
+                   "camera (Devices tab) and click again";
+        it = waiting.erase(it);
+      } else {
+        ++it;
+      }
+    }
     for (const auto& command : commands) {
       std::visit(
           Overloaded{[&](const ui::PlaceMarker& p) {
-                       if (p.camera >= 0 && p.camera < 2 && slot.has_frame[p.camera]) {
-                         try {
-                           const capture::Image& img = slot.frames[p.camera].image;
-                           vision::Vec2 at{p.x, p.y};
-                           if (!p.exact) at = vision::snap_to_marker(img, at).value_or(at);
-                           tracker_->place(p.camera, p.marker, at, img);
-                         } catch (const std::exception& e) {
-                           std::lock_guard lock(mutex_);
-                           message_ = e.what();
-                         }
-                       }
+                       if (!place(p)) waiting.push_back({p, slot.t_ns});
                      },
                      [&](const ui::PlaceAllFromSimulation& p) {
                        if (!devices_.rig) return;

@@ -194,6 +194,15 @@ TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
   EXPECT_TRUE(snap.cameras[0].running);
   EXPECT_GE(snap.cameras[0].frames, frames + 60) << "the live camera stopped with the dead one";
   EXPECT_FALSE(snap.views[0].pixels == nullptr);
+  // A click on the dead camera's view waits for a picture that never comes, and
+  // the operator is told so instead of the click vanishing.
+  session.handle(ui::PlaceMarker{1, 0, 100, 100, true});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.message.rfind("camera 1", 0) == 0; }, 10s);
+  EXPECT_EQ(
+      snap.message.find("camera 1 sent no picture for half a second: the click was not placed"), 0u)
+      << snap.message;
+  EXPECT_EQ(snap.markers_ready, false);
 }
 
 }  // namespace
