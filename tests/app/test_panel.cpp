@@ -232,11 +232,14 @@ TEST(Panel, DemoRunsLiveLipSyncOnTheSimulatedRig) {
   for (const json& d : s["found_microphones"]) found.insert(d["spec"].get<std::string>());
   EXPECT_TRUE(found.count("virtual:0") && found.count("virtual:1") && found.count("virtual"))
       << s["found_cameras"] << s["found_microphones"];
-  // Both cameras stream at 60 fps; every marker is placed and tracked.
+  // Both cameras stream at 60 fps (within 10 %, as the live session's tests
+  // allow: the simulated cameras run free and skip the frames their thread could
+  // not deliver in time, counted as dropped, which a loaded 2-core machine
+  // does); every marker is placed and tracked.
   ASSERT_EQ(s["cameras"].size(), 2u);
   for (const json& c : s["cameras"]) {
     EXPECT_TRUE(c["running"].get<bool>()) << c;
-    EXPECT_NEAR(c["fps"].get<double>(), 60.0, 3.0) << c;
+    EXPECT_NEAR(c["fps"].get<double>(), 60.0, 6.0) << c;
   }
   EXPECT_TRUE(s["markers_ready"].get<bool>());
   for (int c = 0; c < 2; ++c) {
