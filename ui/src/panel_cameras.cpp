@@ -156,19 +156,18 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   // not, then the one under the mouse.
   int near = -1;
   float near_d = 8.0f / v.scale;
+  std::vector<ScreenRect> circles(img.markers.size());  // what a label must not cover
+  std::vector<int> order;                               // the markers to label
   for (size_t m = 0; m < img.markers.size(); ++m) {
     const MarkerView& mk = img.markers[m];
     if (mk.state == 0) continue;
     const bool lost = mk.state == 2;
-    dl->AddCircle(on_screen(mk.x, mk.y), lost ? 7.0f : 4.5f, marker_colour(lost), 12,
-                  lost ? 2.5f : 1.5f);
+    const ImVec2 p = on_screen(mk.x, mk.y);
+    dl->AddCircle(p, lost ? 7.0f : 4.5f, marker_colour(lost), 12, lost ? 2.5f : 1.5f);
+    circles[m] = {p.x - 5, p.y - 5, 10, 10};
     const float d = std::hypot(mk.x - mx, mk.y - my);
     if (d < near_d) near_d = d, near = static_cast<int>(m);
-  }
-  std::vector<int> order;
-  for (size_t m = 0; m < img.markers.size() && m < s.marker_names.size(); ++m) {
-    const int state = img.markers[m].state;
-    if (state == 2 || (state == 1 && v.show_labels)) order.push_back(static_cast<int>(m));
+    if ((lost || v.show_labels) && m < s.marker_names.size()) order.push_back(static_cast<int>(m));
   }
   const auto rank = [&](int m) {
     return img.markers[static_cast<size_t>(m)].state == 2 ? 0 : m == near ? 1 : 2;
@@ -179,11 +178,6 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   const auto overlap = [](const ScreenRect& a, const ScreenRect& b) {
     return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
   };
-  std::vector<ScreenRect> circles(img.markers.size());
-  for (size_t m = 0; m < img.markers.size(); ++m) {
-    const ImVec2 p = on_screen(img.markers[m].x, img.markers[m].y);
-    circles[m] = {p.x - 5, p.y - 5, 10, 10};
-  }
   v.labels.clear();
   for (const int m : order) {
     const MarkerView& mk = img.markers[static_cast<size_t>(m)];

@@ -21,7 +21,8 @@ void draw_presenting(const PanelSnapshot& s, ScreenRect& face, Controls& control
     face_area(s, {avail.x, avail.y - ImGui::GetFrameHeightWithSpacing()}, face, orbit);
     send_orbit(s, orbit, out);
     ImGui::AlignTextToFramePadding();  // the line's text level with the level bar
-    if (s.recording) {  // R records here too: it shows
+    // R records here too: it shows.
+    if (s.recording) {
       ImGui::TextColored({1, 0.3f, 0.3f, 1}, "REC %.1f s", s.recording_s);
       ImGui::SameLine();
     }
