@@ -1,14 +1,25 @@
 #include "capture/av_ring.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace speechface::capture {
 
 AvRing::AvRing(size_t capacity, const AvSlot& prototype) {
   if (capacity < 2) throw std::invalid_argument("AV ring: capacity must be at least 2");
+  // Every slot's buffers are reserved at the prototype's sizes but not written:
+  // a slot's pages are touched first by the writer's first frames in it, with no
+  // allocation. Copying the prototype into each slot wrote every page up front:
+  // 0.7 s for 2 s of two colour cameras on the 2-core VM, while the cameras
+  // already streamed and their frames went unread.
   for (size_t i = 0; i < capacity; ++i) {
     slots_.push_back(std::make_unique<Entry>());
-    slots_.back()->slot = prototype;
+    AvSlot& s = slots_.back()->slot;
+    for (int c = 0; c < 2; ++c) {
+      s.frames[c].info = prototype.frames[c].info;
+      s.frames[c].image.pixels.reserve(prototype.frames[c].image.pixels.size());
+    }
+    s.audio.reserve(std::max(prototype.audio.size(), prototype.audio.capacity()));
   }
 }
 

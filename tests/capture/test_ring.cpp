@@ -37,6 +37,34 @@ TEST(AvRing, EveryReaderAtItsOwnPace) {
   EXPECT_EQ(slow.dropped, 0u);
 }
 
+// Making a ring writes none of its slots' pages (seconds of video), yet the
+// writer's frames go into buffers already there.
+TEST(AvRing, SlotsAreReservedSoTheWritersFramesAllocateNothing) {
+  const AvSlot proto = prototype();
+  AvRing ring(4, proto);
+  for (int k = 0; k < 4; ++k) {
+    AvSlot& s = ring.begin_write();
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_TRUE(s.frames[c].image.empty()) << "slot " << k << ": filled before any frame";
+      ASSERT_GE(s.frames[c].image.pixels.capacity(), proto.frames[c].image.pixels.size());
+      const uint8_t* buffer = s.frames[c].image.pixels.data();
+      s.frames[c].image = proto.frames[c].image;
+      EXPECT_EQ(s.frames[c].image.pixels.data(), buffer) << "slot " << k << ": the frame allocated";
+      EXPECT_EQ(s.frames[c].image.width, 32);
+    }
+    ASSERT_GE(s.audio.capacity(), 600u);
+    const int16_t* samples = s.audio.data();
+    s.audio.assign(600, 7);
+    EXPECT_EQ(s.audio.data(), samples) << "slot " << k << ": the audio allocated";
+    ring.end_write();
+  }
+  AvRing::Reader r;
+  AvSlot out = prototype();
+  ASSERT_TRUE(ring.read(r, out));
+  EXPECT_EQ(out.frames[1].image.pixels.size(), 32u * 24u);
+  EXPECT_EQ(out.audio.size(), 600u);
+}
+
 TEST(AvRing, ALappedReaderSkipsToTheOldestAndCounts) {
   AvRing ring(8, prototype());
   AvRing::Reader r;
@@ -59,10 +87,12 @@ TEST(AvRing, StalledConsumerIsCountedAndRecoversWhileTheWriterNeverWaits) {
   std::atomic<bool> done{false};
   std::atomic<int64_t> max_write_ns{0};
   std::thread writer([&] {
+    Image picture = prototype().frames[0].image;
     for (int k = 0; k < 300; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       AvSlot& s = ring.begin_write();
-      s.frames[0].image.pixels[0] = static_cast<uint8_t>(k);
+      picture.pixels[0] = static_cast<uint8_t>(k);
+      s.frames[0].image = picture;
       s.t_ns = k;
       ring.end_write();
       const auto dt = std::chrono::duration_cast<std::chrono::nanoseconds>(

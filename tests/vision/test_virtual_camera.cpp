@@ -2,7 +2,9 @@
 // picture as on a sensor, and values out of range are refused with the range.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "test_paths.h"
 #include "vision/virtual_camera.h"
@@ -55,6 +57,35 @@ TEST(VirtualCamera, ExposureAndGainScaleThePicture) {
   EXPECT_NE(bright.set_exposure_gain({20000, -1}).find("one frame period"), std::string::npos);
   EXPECT_NE(bright.set_exposure_gain({-1, 30}).find("0 to 24 dB"), std::string::npos);
   EXPECT_EQ(bright.exposure_gain().exposure_us, VirtualCamera::kNominalExposureUs * 2);
+}
+
+// Running free at 60 fps: a pause shorter than its 16 stream buffers loses
+// nothing (the waiting frames come at once); a longer one loses the frames
+// beyond them, each counted and seen as a jump of the sequence.
+TEST(VirtualCamera, FramesNobodyGrabbedWaitInItsBuffersAndBeyondThemAreCounted) {
+  auto rig = std::make_shared<const VirtualRig>(
+      MarkerSet::load(test::assets_dir() / "markers/mpeg4_27.csv"));
+  capture::CameraSettings settings;  // realtime, 60 fps, 16 buffers
+  ASSERT_EQ(settings.buffers, 16);
+  const auto still = [](double) { return RigState{}; };
+  VirtualCamera cam(rig, 0, still, nullptr, settings);
+  cam.start();
+  capture::Frame f;
+  ASSERT_EQ(cam.grab(f, 100), capture::GrabStatus::kFrame);
+  EXPECT_EQ(f.info.sequence, 0u);
+  // 6 periods: nothing lost (a rule of "3 periods late and gone" lost 5).
+  std::this_thread::sleep_for(std::chrono::microseconds(6 * 16667));
+  for (uint64_t k = 1; k <= 8; ++k) {
+    ASSERT_EQ(cam.grab(f, 100), capture::GrabStatus::kFrame);
+    EXPECT_EQ(f.info.sequence, k);
+  }
+  EXPECT_EQ(cam.counters().underruns, 0u);
+  // 40 periods: more than the buffers hold.
+  std::this_thread::sleep_for(std::chrono::microseconds(40 * 16667));
+  ASSERT_EQ(cam.grab(f, 100), capture::GrabStatus::kFrame);
+  EXPECT_GE(f.info.sequence, 9u + 40u - 1u);
+  EXPECT_EQ(cam.counters().underruns, f.info.sequence - 9) << "the frames skipped, counted";
+  cam.stop();
 }
 
 }  // namespace

@@ -67,7 +67,9 @@ capture::GrabStatus VirtualCamera::grab(capture::Frame& out, int timeout_ms) {
   if (settings_.realtime) {
     const int64_t now = capture::monotonic_ns();
     const int64_t late = now - (epoch + static_cast<int64_t>(next_) * period_ns);
-    if (late > 3 * period_ns) {  // a free-running camera: uncollected frames are gone
+    // A free-running camera: its stream buffers hold the frames nobody grabbed
+    // yet; beyond those, uncollected frames are gone.
+    if (late > std::max(1, settings_.buffers) * period_ns) {
       const auto skip = static_cast<uint64_t>(late / period_ns);
       next_ += skip;
       skipped_.fetch_add(skip, std::memory_order_relaxed);

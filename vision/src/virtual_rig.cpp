@@ -20,6 +20,22 @@ void VirtualRigOptions::check() const {
   }
 }
 
+namespace {
+
+// A bank of Gaussian noise, made once for the process (0.2 s): the rig's
+// constructor makes it, so a camera's first frame is not late for it.
+const cv::Mat& noise_bank() {
+  static const cv::Mat bank = [] {
+    cv::Mat b(1440, 1920, CV_32FC3);
+    cv::RNG rng(0x9E3779B97F4A7C15ULL);
+    rng.fill(b, cv::RNG::NORMAL, 0.0, 1.0);
+    return b;
+  }();
+  return bank;
+}
+
+}  // namespace
+
 struct VirtualRig::PixelRays {
   std::once_flag once;
   cv::Mat rays;  // CV_32FC2, height × width: undistorted x/z, y/z of each pixel
@@ -49,6 +65,7 @@ VirtualRig::VirtualRig(const MarkerSet& markers, const VirtualRigOptions& option
       options_(options),
       rays_{std::make_shared<PixelRays>(), std::make_shared<PixelRays>()} {
   options_.check();
+  noise_bank();
   // Rig frame: x right, y down, z forward (OpenCV camera convention), origin
   // between the cameras. Each camera is toed in to look at the face.
   const double half = options_.baseline_mm / 2;
@@ -304,14 +321,9 @@ capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t fr
   img *= gain;
   if (options_.blur_sigma_px > 0)
     cv::GaussianBlur(img, img, cv::Size(0, 0), options_.blur_sigma_px);
-  // Sensor noise: a bank of Gaussian noise made once, read at a per-frame
-  // offset (the same frame index always gets the same noise).
-  static const cv::Mat bank = [] {
-    cv::Mat b(1440, 1920, CV_32FC3);
-    cv::RNG rng(0x9E3779B97F4A7C15ULL);
-    rng.fill(b, cv::RNG::NORMAL, 0.0, 1.0);
-    return b;
-  }();
+  // Sensor noise: the bank, read at a per-frame offset (the same frame index
+  // always gets the same noise).
+  const cv::Mat& bank = noise_bank();
   const uint64_t h = (frame_index * 2 + static_cast<uint64_t>(camera)) * 0x9E3779B97F4A7C15ULL;
   if (bank.cols > W && bank.rows > H) {
     const int ox = static_cast<int>((h >> 17) % static_cast<uint64_t>(bank.cols - W));

@@ -34,7 +34,9 @@ struct AvSlot {
 
 class AvRing {
  public:
-  // `prototype` sizes every slot's buffers once (frames and audio).
+  // `prototype` sizes every slot's buffers once (frames and audio): reserved,
+  // not filled, so a slot's frames are empty until the writer assigns its own
+  // (which then allocates nothing).
   AvRing(size_t capacity, const AvSlot& prototype);
 
   size_t capacity() const { return slots_.size(); }

@@ -2,9 +2,10 @@
 // ring, recorder and tracker run on it as on real cameras. Frame k is the rig
 // at time t = k/fps after the shared epoch; `state_at` says what the face does
 // then (the simulated speaker's lips, head motion). Realtime, it runs free like
-// a real camera: grab() sleeps until the next frame's time, and frames that
-// were due while nobody grabbed (more than 3 periods late) are gone, as
-// sequence gaps; otherwise frames come as fast as they render. Each frame is
+// a real camera: grab() sleeps until the next frame's time. Frames due while
+// nobody grabbed wait, as in a real camera's `buffers` stream buffers, and come
+// as fast as they render; when more were due than those buffers hold, the
+// grab skips to the newest, and the frames skipped are sequence gaps. Each frame is
 // stamped with its exposure time. Exposure and gain act as on a sensor: the
 // rig renders as exposed for kNominalExposureUs at 0 dB, and the picture is
 // scaled by exposure / nominal · 10^(gain/20), saturating. Thread safety:
