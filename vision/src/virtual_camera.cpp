@@ -85,7 +85,7 @@ capture::GrabStatus VirtualCamera::grab(capture::Frame& out, int timeout_ms) {
     if (due > now) std::this_thread::sleep_for(std::chrono::nanoseconds(due - now));
   }
   const double t_s = static_cast<double>(next_) / settings_.fps;
-  out.image = rig_->render(camera_, state_at_(t_s), next_);
+  rig_->render(camera_, state_at_(t_s), next_, out.image);  // into the caller's buffer
   const double scale = exposure_us_ / kNominalExposureUs * std::pow(10.0, gain_db_ / 20.0);
   if (std::abs(scale - 1.0) > 1e-6) {
     for (uint8_t& p : out.image.pixels)

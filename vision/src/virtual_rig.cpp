@@ -179,7 +179,8 @@ void draw_disc(cv::Mat& img, const Vec2& c, double r, const cv::Vec3f& colour) {
 
 }  // namespace
 
-capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t frame_index) const {
+void VirtualRig::render(int camera, const RigState& state, uint64_t frame_index,
+                        capture::Image& out) const {
   if (camera != 0 && camera != 1) throw std::invalid_argument("virtual rig: camera must be 0 or 1");
   const Rigid3 T = cam_from_head(camera, state);
   const CameraIntrinsics& k = camera == 0 ? calibration_.left : calibration_.right;
@@ -337,10 +338,15 @@ capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t fr
     img += noise;
   }
   img.convertTo(bgr8, CV_8UC3);
-  capture::Image out(W, H,
-                     options_.colour ? capture::PixelFormat::kRgb8 : capture::PixelFormat::kMono8);
+  const auto format = options_.colour ? capture::PixelFormat::kRgb8 : capture::PixelFormat::kMono8;
+  if (out.width != W || out.height != H || out.format != format) out = capture::Image(W, H, format);
   cv::Mat dst(H, W, options_.colour ? CV_8UC3 : CV_8UC1, out.pixels.data());
   cv::cvtColor(bgr8, dst, options_.colour ? cv::COLOR_BGR2RGB : cv::COLOR_BGR2GRAY);
+}
+
+capture::Image VirtualRig::render(int camera, const RigState& state, uint64_t frame_index) const {
+  capture::Image out;
+  render(camera, state, frame_index, out);
   return out;
 }
 

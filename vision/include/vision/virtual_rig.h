@@ -91,6 +91,8 @@ class VirtualRig {
   std::vector<Vec2> chessboard_corners(int camera, const HeldChessboard& board) const;
   // The frame camera `camera` sees; `frame_index` seeds the noise.
   capture::Image render(int camera, const RigState& state, uint64_t frame_index) const;
+  // The same, into `out`, whose buffer is reused when it has the size already.
+  void render(int camera, const RigState& state, uint64_t frame_index, capture::Image& out) const;
 
  private:
   struct PixelRays;  // every pixel's undistorted viewing ray, made when first needed
