@@ -118,13 +118,39 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
   // Clicks that came with a slot that had no picture from their camera (an
   // unpaired slot, on a loaded machine), and the time of that slot.
   std::deque<std::pair<ui::PlaceMarker, int64_t>> waiting;
+  const size_t cameras = capture->camera_descriptions().size();
+  const auto complete = [&] {
+    for (size_t c = 0; c < cameras && c < 2; ++c)
+      if (!slot.has_frame[c]) return false;
+    return true;
+  };
   int64_t last = -1;
+  int64_t held = -1;  // the slot the pictures are held on (H), or -1
   while (workers_running_) {
-    if (!capture->ring().read_latest(slot) || slot.index == last) {
-      std::this_thread::sleep_for(2ms);
-      continue;
+    bool hold = false;
+    {
+      std::lock_guard lock(mutex_);
+      hold = hold_pictures_;
     }
-    last = slot.index;
+    if (hold && held < 0 && last >= 0 && complete()) {  // this slot's pictures, shown now
+      held = last;
+      std::lock_guard lock(mutex_);
+      pictures_held_ = true;
+      held_since_ = std::chrono::steady_clock::now();
+    } else if (!hold && held >= 0) {
+      catch_up(*capture, held, slot, last);
+      held = -1;
+      std::lock_guard lock(mutex_);
+      pictures_held_ = false;
+    }
+    const bool fresh = held < 0;  // a new slot: tracked and shown
+    if (fresh) {
+      if (!capture->ring().read_latest(slot) || slot.index == last) {
+        std::this_thread::sleep_for(2ms);
+        continue;
+      }
+      last = slot.index;
+    }
     std::deque<ui::PanelCommand> commands;
     {
       std::lock_guard lock(mutex_);
@@ -133,6 +159,10 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
         tracker_->set_calibration(*pending_calibration_);
         pending_calibration_.reset();
       }
+    }
+    if (!fresh && commands.empty()) {  // held, and nothing clicked
+      std::this_thread::sleep_for(2ms);
+      continue;
     }
     // Places a clicked marker on this slot's picture; false when the slot has none
     // from its camera.
@@ -203,33 +233,59 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                      [&](const auto&) {}},
           command);
     }
-    tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
-                    slot.has_frame[1] ? &slot.frames[1].image : nullptr);
     std::vector<vision::Vec2> truth[2];
-    if (devices_.rig) {  // where the simulated markers really are in these pictures
-      for (int c = 0; c < 2; ++c) {
-        if (!slot.has_frame[c]) continue;
-        const double t = static_cast<double>(slot.frames[c].info.device_t_ns) / 1e9;
-        truth[c] = devices_.rig->marker_pixels(
-            c, simulated_state(*devices_.speaker, t, devices_.sim_head_motion));
+    if (fresh) {
+      tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
+                      slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+      if (devices_.rig) {  // where the simulated markers really are in these pictures
+        for (int c = 0; c < 2; ++c) {
+          if (!slot.has_frame[c]) continue;
+          const double t = static_cast<double>(slot.frames[c].info.device_t_ns) / 1e9;
+          truth[c] = devices_.rig->marker_pixels(
+              c, simulated_state(*devices_.speaker, t, devices_.sim_head_motion));
+        }
       }
+      for (int c = 0; c < 2; ++c)  // outside the lock: the panel thread waits for none of it
+        if (slot.has_frame[c]) channels[c] = to_texture_layout(slot.frames[c].image, copied[c]);
     }
-    for (int c = 0; c < 2; ++c)  // outside the lock: the panel thread waits for none of it
-      if (slot.has_frame[c]) channels[c] = to_texture_layout(slot.frames[c].image, copied[c]);
     std::lock_guard lock(mutex_);
     for (int c = 0; c < 2; ++c) {
       if (!slot.has_frame[c]) continue;
-      truth_[c] = std::move(truth[c]);
-      std::swap(pictures_[c], copied[c]);
-      img_channels_[c] = channels[c];
-      img_w_[c] = slot.frames[c].image.width;
-      img_h_[c] = slot.frames[c].image.height;
-      ++img_version_[c];
+      if (fresh) {  // held, the panel keeps the pictures it has
+        truth_[c] = std::move(truth[c]);
+        std::swap(pictures_[c], copied[c]);
+        img_channels_[c] = channels[c];
+        img_w_[c] = slot.frames[c].image.width;
+        img_h_[c] = slot.frames[c].image.height;
+        ++img_version_[c];
+      }
       observations_[c] = tracker_->observations(c);
     }
     measured_ = tracker_->lips();
     markers_ready_ = !tracker_->next_to_place(next_marker_, next_camera_);
     neutral_captured_ = tracker_->neutral_captured();
+  }
+  std::lock_guard lock(mutex_);
+  pictures_held_ = false;  // these devices' pictures, held or not, are gone
+}
+
+void LiveSession::catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot,
+                           int64_t& last) {
+  // Every slot the ring still has after the held one, in order, until the
+  // newest: the markers follow the face frame by frame, as if never held.
+  // Tracking a pair takes a few ms, a frame period 17: it overtakes the ring.
+  capture::AvRing::Reader reader{held + 1, 0};
+  while (workers_running_ && reader.next < capture.ring().written() &&
+         capture.ring().read(reader, slot)) {
+    tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
+                    slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+    last = slot.index;
+  }
+  if (reader.dropped > 0) {
+    std::lock_guard lock(mutex_);
+    message_ = "the pictures were held longer than the video kept: the tracker jumped " +
+               std::to_string(reader.dropped) +
+               " frames; check the markers and place any lost one again";
   }
 }
 

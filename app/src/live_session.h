@@ -76,6 +76,8 @@ class LiveSession {
 
  private:
   void vision_loop(std::shared_ptr<CaptureSession> capture);
+  // After the pictures were held on slot `held`: tracks the slots since, into `slot`.
+  void catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot, int64_t& last);
   void audio_loop(std::shared_ptr<CaptureSession> capture);
   void playback_loop();
   // How far the speech played back should lag the microphone to meet the face:
@@ -157,6 +159,9 @@ class LiveSession {
   std::optional<vision::LipParameters> measured_;
   int next_marker_ = 0, next_camera_ = 0;  // the tracker's, for the panel
   bool markers_ready_ = false, neutral_captured_ = false;
+  bool hold_pictures_ = false;  // asked for (H)
+  bool pictures_held_ = false;  // in effect: the vision worker stays on one slot
+  std::chrono::steady_clock::time_point held_since_{};
   // audio / lip-sync
   std::shared_ptr<const audio::Predictor> paper_model_, causal_model_;
   int64_t paper_lookahead_samples_ = 0, causal_lookahead_samples_ = 0;  // theirs (0: none)

@@ -91,6 +91,13 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     for (const auto& t : truth_[c])
       v.truth.push_back({static_cast<float>(t.x), static_cast<float>(t.y), 1, 1});
   }
+  s.hold_pictures = hold_pictures_;
+  s.pictures_held = pictures_held_;
+  s.held_s =
+      pictures_held_
+          ? std::chrono::duration<double>(std::chrono::steady_clock::now() - held_since_).count()
+          : 0;
+  s.video_kept_s = SessionOptions{}.ring_seconds;
   s.markers_ready = markers_ready_;
   s.next_marker = next_marker_;
   s.next_camera = next_camera_;
@@ -170,6 +177,10 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             std::lock_guard lock(mutex_);
             vision_commands_.push_back(c);
           },
+          [&](const ui::HoldPictures& c) {
+            std::lock_guard lock(mutex_);
+            hold_pictures_ = c.on;
+          },
           [&](const ui::PlaceAllFromSimulation& c) {
             std::lock_guard lock(mutex_);
             vision_commands_.push_back(c);
@@ -180,6 +191,10 @@ void LiveSession::handle(const ui::PanelCommand& command) {
           },
           [&](const ui::CaptureNeutral& c) {
             std::lock_guard lock(mutex_);
+            if (hold_pictures_) {
+              message_ = "the neutral face is measured on live pictures: let them go (H) first";
+              return;
+            }
             vision_commands_.push_back(c);
             message_ = "capturing the neutral face: keep still for half a second";
           },

@@ -88,6 +88,7 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["next_marker"] = s.next_marker;
   j["next_camera"] = s.next_camera;
   j["markers_ready"] = s.markers_ready;
+  j["pictures_held"] = s.pictures_held;
   j["live"] = s.live;
   j["causal"] = s.causal;
   j["latency_ms"] = s.latency_ms;

@@ -410,6 +410,28 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
   EXPECT_LT(distance_to_truth(s, 0, 6), 1.0);
   EXPECT_EQ(s["next_marker"], 6);  // the right view's nose tip is next
   EXPECT_EQ(s["next_camera"], 1);
+  // H holds the pictures: the click goes on the held one, and H lets go.
+  xdotool("key --window " + win + " h");
+  s = wait_for_state(
+      state, [](const json& j) { return j["pictures_held"] == true; }, 5s);
+  ASSERT_EQ(s["pictures_held"], true) << "H did not hold the pictures";
+  {
+    const json& t = s["truth"][1][6];
+    const auto [x, y] = screen_of(s, 1, t["x"].get<double>() + 2.0, t["y"].get<double>() - 1.5);
+    xdotool("mousemove --window " + win + " " + std::to_string(x) + " " + std::to_string(y) +
+            " sleep 0.1 click 1");
+  }
+  s = wait_for_state(
+      state, [](const json& j) { return j["markers"][1][6]["state"] == 1; }, 5s);
+  ASSERT_EQ(s["markers"][1][6]["state"], 1) << "the click on the held picture did not place it";
+  EXPECT_LT(distance_to_truth(s, 1, 6), 1.0);
+  EXPECT_EQ(s["pictures_held"], true);
+  xdotool("key --window " + win + " h");
+  s = wait_for_state(
+      state, [](const json& j) { return j["pictures_held"] == false; }, 5s);
+  EXPECT_EQ(s["pictures_held"], false) << "H did not let the pictures go";
+  EXPECT_EQ(s["markers"][1][6]["state"], 1);
+  EXPECT_LT(distance_to_truth(s, 1, 6), 1.0);
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
 }

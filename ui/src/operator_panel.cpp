@@ -61,9 +61,11 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
       out.push_back(StartRecording{});  // waits for a job that is running, once
     }
   }
+  // H holds the camera pictures still for clicking, and lets them go.
   // F shows the face alone and brings the panel back; so does Esc. F11
   // fills the screen (ImGui 1.86 has no name for it: GLFW's code is 300).
   if (!ImGui::GetIO().WantTextInput) {
+    if (ImGui::IsKeyPressed('H', false)) out.push_back(HoldPictures{!s.hold_pictures});
     if (ImGui::IsKeyPressed('F', false)) impl_->presenting = !impl_->presenting;
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) impl_->presenting = false;
   }

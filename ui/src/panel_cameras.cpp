@@ -102,6 +102,10 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   upload(v, img);
   ImGui::BeginGroup();
   ImGui::Text("camera %d%s", c, c == 0 ? " (left)" : " (right)");
+  if (s.pictures_held) {
+    ImGui::SameLine();
+    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "HELD");
+  }
   if (v.zoom > 1) {
     ImGui::SameLine();
     ImGui::TextDisabled("%.1fx", v.zoom);
@@ -264,6 +268,16 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
   }
   if (ImGui::SmallButton("Clear markers")) out.push_back(ClearMarkers{});
   ImGui::SameLine();
+  bool hold = s.hold_pictures;
+  if (ImGui::Checkbox("hold (H)", &hold)) out.push_back(HoldPictures{hold});
+  mark_control(controls, "hold");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Hold both pictures still and click the markers on them while the speaker\n"
+        "moves; let go and the tracker follows the face through the video it\n"
+        "missed (the last %.0f s are kept)",
+        s.video_kept_s);
+  ImGui::SameLine();
   if (ImGui::Checkbox("labels", &views[0].show_labels)) views[1].show_labels = views[0].show_labels;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
@@ -276,10 +290,28 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
     }
     mark_control(controls, "Whole pictures");
   } else {
-    ImGui::TextDisabled("wheel: zoom, right button: drag");
+    static const char* hint = "wheel: zoom, right button: drag";
+    if (ImGui::CalcTextSize(hint).x <= ImGui::GetContentRegionAvail().x) {
+      ImGui::TextDisabled("%s", hint);
+    } else {  // a narrow panel: the hint on demand
+      ImGui::TextDisabled("(?)");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", hint);
+    }
   }
   // Always a line, so that the views do not move when the measure starts.
-  if (s.measured_valid) {
+  if (s.pictures_held && s.held_s > s.video_kept_s) {
+    ImGui::TextColored({1, 0.4f, 0.4f, 1},
+                       "Held %.0f s, over the %.0f s of video kept: letting go, the tracker "
+                       "jumps; check the markers",
+                       s.held_s, s.video_kept_s);
+  } else if (s.pictures_held) {
+    ImGui::TextColored({1, 0.85f, 0.3f, 1},
+                       "Held %.1f s: click on the still pictures; H lets go, and tracking catches "
+                       "up",
+                       s.held_s);
+  } else if (s.hold_pictures) {
+    ImGui::TextDisabled("holding the pictures: waiting for a picture from every camera");
+  } else if (s.measured_valid) {
     ImGui::Text("measured v1 %.1f  v2 %.1f  v3 %.1f  v4 %.1f mm", s.measured_lips[0],
                 s.measured_lips[1], s.measured_lips[2], s.measured_lips[3]);
   } else {

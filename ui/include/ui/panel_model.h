@@ -82,7 +82,14 @@ struct PanelSnapshot {
   std::vector<std::string> marker_names;  // "8.3 left lip corner"
   int next_marker = 0;                    // the one the panel asks for
   int next_camera = 0;
-  bool markers_ready = false;             // every marker placed in both views
+  bool markers_ready = false;  // every marker placed in both views
+  // The pictures held still for clicking (H): asked for, and in effect (on a
+  // slot with a picture from every camera), for so long; clicks go on them, and
+  // on release the tracker follows the face through the video it missed.
+  bool hold_pictures = false;
+  bool pictures_held = false;
+  double held_s = 0;
+  double video_kept_s = 2;  // the AV ring's length: a longer hold makes the tracker jump
   std::array<double, 4> measured_lips{};  // v1..v4 from the markers, minus neutral
   bool measured_valid = false;
   // Recording
@@ -136,6 +143,9 @@ struct PlaceMarker {
   int marker;
   float x, y;          // image pixels of the click
   bool exact = false;  // as clicked (Shift held); else moved to the marker's centre nearby
+};
+struct HoldPictures {
+  bool on;
 };
 struct PlaceAllFromSimulation {};
 struct ClearMarkers {};
@@ -202,10 +212,11 @@ struct SetDevicesRunning {
 };
 
 using PanelCommand =
-    std::variant<PlaceMarker, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral, StartRecording,
-                 StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
-                 UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
-                 UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace, RescanDevices,
-                 SetExposureGain, UseDevices, SetDevicesRunning, ChooseTakes, SetFullscreen>;
+    std::variant<PlaceMarker, HoldPictures, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral,
+                 StartRecording, StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair,
+                 RunCalibration, UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel,
+                 EvaluateModel, UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace,
+                 RescanDevices, SetExposureGain, UseDevices, SetDevicesRunning, ChooseTakes,
+                 SetFullscreen>;
 
 }  // namespace speechface::ui

@@ -1,0 +1,122 @@
+// Placing markers on held pictures (H) while the simulated speaker talks: the
+// clicks go on the still pictures, and on letting go the tracker follows the
+// face through the video it missed, so every marker is where it really is.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "live_session_waits.h"
+
+namespace speechface {
+namespace {
+
+using namespace std::chrono_literals;
+
+using test::quiet_simulated_rig;
+using test::wait_for;
+
+bool both_pictures(const ui::PanelSnapshot& s) {
+  return s.views[0].pixels && s.views[1].pixels && s.views[0].truth.size() == 27 &&
+         s.views[1].truth.size() == 27;
+}
+
+// The largest distance of a tracked marker from the truth, in pixels; infinity
+// when one is not tracked.
+double worst_distance(const ui::PanelSnapshot& s) {
+  double worst = 0;
+  for (int c = 0; c < 2; ++c) {
+    for (size_t m = 0; m < 27; ++m) {
+      const ui::MarkerView& mk = s.views[c].markers[m];
+      if (mk.state != 1) return INFINITY;
+      const ui::MarkerView& t = s.views[c].truth[m];
+      worst = std::max<double>(worst, std::hypot(mk.x - t.x, mk.y - t.y));
+    }
+  }
+  return worst;
+}
+
+// How far the truth moved between two snapshots, the most of any marker.
+double moved(const ui::PanelSnapshot& a, const ui::PanelSnapshot& b) {
+  double most = 0;
+  for (int c = 0; c < 2; ++c)
+    for (size_t m = 0; m < 27; ++m)
+      most = std::max<double>(most, std::hypot(a.views[c].truth[m].x - b.views[c].truth[m].x,
+                                               a.views[c].truth[m].y - b.views[c].truth[m].y));
+  return most;
+}
+
+void place_all_on(app::LiveSession& session, const ui::PanelSnapshot& held) {
+  for (int c = 0; c < 2; ++c)
+    for (int m = 0; m < 27; ++m) {
+      const ui::MarkerView& t = held.views[c].truth[static_cast<size_t>(m)];
+      session.handle(ui::PlaceMarker{c, m, t.x, t.y, true});
+    }
+}
+
+TEST(LiveMarkers, ClickedOnHeldPicturesTheyAreTrackedThroughTheVideoMissed) {
+  app::LiveSession session(quiet_simulated_rig("live-hold"));
+  ui::PanelSnapshot snap = wait_for(session, both_pictures, 60s);
+  ASSERT_TRUE(both_pictures(snap)) << "no pictures from the simulated rig";
+  session.handle(ui::HoldPictures{true});
+  const ui::PanelSnapshot held = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  ASSERT_TRUE(held.pictures_held);
+  EXPECT_TRUE(held.hold_pictures);
+  // Held, the pictures stay as they are while the speaker goes on.
+  std::this_thread::sleep_for(300ms);
+  session.snapshot(snap);
+  EXPECT_EQ(snap.views[0].version, held.views[0].version);
+  EXPECT_EQ(snap.views[1].version, held.views[1].version);
+  EXPECT_GT(snap.held_s, 0.25);
+  // The clicks, exactly on the held pictures' markers, land there.
+  place_all_on(session, held);
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.markers_ready; }, 5s);
+  ASSERT_TRUE(snap.markers_ready);
+  EXPECT_LT(worst_distance(snap), 0.01) << "not placed where clicked on the held pictures";
+  // The neutral face is measured on live pictures only.
+  session.handle(ui::CaptureNeutral{});
+  session.snapshot(snap);
+  EXPECT_NE(snap.message.find("let them go (H) first"), std::string::npos) << snap.message;
+  std::this_thread::sleep_for(700ms);  // a second held in all, as a hand clicking takes longer
+  session.handle(ui::HoldPictures{false});
+  snap = wait_for(
+      session,
+      [&](const ui::PanelSnapshot& s) {
+        return !s.pictures_held && s.views[0].version > held.views[0].version + 2 &&
+               s.views[1].version > held.views[1].version + 2;
+      },
+      5s);
+  ASSERT_FALSE(snap.pictures_held);
+  EXPECT_GT(moved(held, snap), 3.0) << "the face kept still: this proves nothing";
+  // Tracked slot by slot through the video missed, the worst was 0.29-0.74 px
+  // in runs here. Tracked from the held pictures straight to the newest it was
+  // 1.06-1.11 px after this hold, but 0.23-0.37 px after 1.5 s: the simulated
+  // face moves 8-14 px in a held second, inside the tracker's ±12 px window, so
+  // this does not single out the slot-by-slot catch-up; the jump below does.
+  EXPECT_LT(worst_distance(snap), 1.0) << "a marker did not follow the face while held";
+  EXPECT_EQ(snap.message.find("held longer"), std::string::npos) << snap.message;
+
+  // Held for longer than the ring keeps: the tracker jumps, and says so.
+  session.handle(ui::HoldPictures{true});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  ASSERT_TRUE(snap.pictures_held);
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.held_s > s.video_kept_s + 0.3; }, 10s);
+  session.handle(ui::HoldPictures{false});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return !s.pictures_held; }, 5s);
+  ASSERT_FALSE(snap.pictures_held);
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) { return s.message.find("held longer") != std::string::npos; },
+      2s);
+  EXPECT_NE(snap.message.find("the tracker jumped"), std::string::npos) << snap.message;
+}
+
+}  // namespace
+}  // namespace speechface
