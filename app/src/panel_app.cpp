@@ -105,8 +105,11 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["message"] = s.message;
   j["cameras"] = nlohmann::json::array();
   for (const auto& c : s.cameras)
-    j["cameras"].push_back(
-        {{"id", c.id}, {"running", c.running}, {"fps", c.fps}, {"frames", c.frames}});
+    j["cameras"].push_back({{"id", c.id},
+                            {"running", c.running},
+                            {"fps", c.fps},
+                            {"frames", c.frames},
+                            {"dropped", c.dropped}});
   j["takes"] = nlohmann::json::array();
   for (const auto& t : s.takes)
     j["takes"].push_back({{"id", t.id},

@@ -115,9 +115,6 @@ capture::MicrophoneDescription SimulatedMicrophone::description() const {
 }
 
 void SimulatedMicrophone::start() {
-  int64_t unset = 0;
-  epoch_->compare_exchange_strong(unset, capture::monotonic_ns());
-  epoch_ns_ = epoch_->load();
   next_sample_ = 0;
   running_ = true;
 }
@@ -130,6 +127,11 @@ capture::GrabStatus SimulatedMicrophone::read(capture::AudioChunk& out, int time
   if (!running_) return capture::GrabStatus::kEnded;
   constexpr int64_t kPeriod = 64;  // 4 ms at 16 kHz, as the ALSA microphone reads
   const int rate = timeline_->sample_rate_hz();
+  if (epoch_ns_ == 0) {  // the first simulated device to deliver starts the clock
+    int64_t unset = 0;
+    epoch_->compare_exchange_strong(unset, capture::monotonic_ns());
+    epoch_ns_ = epoch_->load();
+  }
   const int64_t due = epoch_ns_ + (next_sample_ + kPeriod) * 1'000'000'000LL / rate;
   if (realtime_) {
     const int64_t now = capture::monotonic_ns();

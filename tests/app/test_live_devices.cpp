@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <thread>
 
 #include "child_process.h"
 #include "live_session_waits.h"
@@ -80,6 +81,27 @@ TEST(LiveDevices, TheSessionsThreadsAreNamed) {
   for (const char* n : {"sf-camera-0", "sf-camera-1", "sf-microphone", "sf-av-sync", "sf-vision",
                         "sf-lip-sync", "sf-playback", "sf-jobs", "sf-devices"})
     EXPECT_TRUE(names.count(n)) << n;
+}
+
+// Starting the devices loses no frame: nothing is due before the capture
+// threads read. The Devices tab showed 71 dropped per camera at every start of
+// the demo, while the AV ring's slots were being filled; this test lost 65 so.
+// Either fix alone passes it here: the ring that is reserved, not filled, or the
+// simulated rig's clock that starts at the first frame asked for (the panel,
+// busier at its start, needed that too: it lost 16 with the ring's fix alone).
+TEST(LiveDevices, StartingTheSimulatedRigLosesNoFrame) {
+  app::LiveSession session(quiet_simulated_rig("live-start"));
+  ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return streaming_at(s, 60); }, 30s);
+  ASSERT_TRUE(streaming_at(snap, 60));
+  std::this_thread::sleep_for(1s);
+  session.snapshot(snap);
+  ASSERT_EQ(snap.cameras.size(), 2u);
+  for (const auto& c : snap.cameras) {
+    EXPECT_GT(c.frames, 60u) << c.id;
+    EXPECT_EQ(c.dropped, 0u) << c.id << " lost frames";
+  }
+  EXPECT_EQ(snap.microphone.dropped, 0u) << "the microphone lost samples";
 }
 
 TEST(LiveDevices, SwitchingFrameRateStoppingAndStartingKeepTheSessionRunning) {

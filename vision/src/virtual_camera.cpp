@@ -50,8 +50,6 @@ capture::CameraDescription VirtualCamera::description() const {
 }
 
 void VirtualCamera::start() {
-  int64_t unset = 0;
-  epoch_->compare_exchange_strong(unset, capture::monotonic_ns());
   next_ = 0;
   running_ = true;
 }
@@ -63,6 +61,8 @@ void VirtualCamera::stop() {
 capture::GrabStatus VirtualCamera::grab(capture::Frame& out, int timeout_ms) {
   if (!running_) return capture::GrabStatus::kEnded;
   const auto period_ns = static_cast<int64_t>(std::llround(1e9 / settings_.fps));
+  int64_t unset = 0;  // the first simulated device to deliver starts the clock
+  epoch_->compare_exchange_strong(unset, capture::monotonic_ns());
   const int64_t epoch = epoch_->load();
   if (settings_.realtime) {
     const int64_t now = capture::monotonic_ns();

@@ -62,7 +62,8 @@ class SpeakerTimeline {
 
 class SimulatedMicrophone : public capture::Microphone {
  public:
-  // `epoch` is shared with the virtual cameras: the first device to start sets it.
+  // `epoch` is shared with the virtual cameras: the first device to deliver
+  // (its first read or grab) sets it.
   SimulatedMicrophone(std::shared_ptr<const SpeakerTimeline> timeline,
                       std::shared_ptr<std::atomic<int64_t>> epoch, bool realtime = true);
 

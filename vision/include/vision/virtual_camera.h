@@ -24,7 +24,8 @@ namespace speechface::vision {
 class VirtualCamera : public capture::Camera {
  public:
   using StateAt = std::function<RigState(double t_s)>;
-  // `epoch` is shared by the simulated devices: the first to start sets it.
+  // `epoch` is shared by the simulated devices: the first to deliver (its first
+  // grab or read) sets it, so no frame is due before a capture thread asks.
   VirtualCamera(std::shared_ptr<const VirtualRig> rig, int camera, StateAt state_at,
                 std::shared_ptr<std::atomic<int64_t>> epoch,
                 const capture::CameraSettings& settings = {});
