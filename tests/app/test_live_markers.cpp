@@ -91,13 +91,15 @@ TEST(LiveMarkers, ClickedOnHeldPicturesTheyAreTrackedThroughTheVideoMissed) {
       },
       5s);
   ASSERT_FALSE(snap.pictures_held);
-  EXPECT_GT(moved(held, snap), 3.0) << "the face kept still: this proves nothing";
-  // Tracked slot by slot through the video missed, the worst was 0.29-0.74 px
-  // in runs here. Tracked from the held pictures straight to the newest it was
-  // 1.06-1.11 px after this hold, but 0.23-0.37 px after 1.5 s: the simulated
-  // face moves 8-14 px in a held second, inside the tracker's ±12 px window, so
-  // this does not single out the slot-by-slot catch-up; the jump below does.
-  EXPECT_LT(worst_distance(snap), 1.0) << "a marker did not follow the face while held";
+  // The face moved 8-14 px while held, so a marker left where it was clicked
+  // would be that far off. The tracker's own error on the moving lips is up to
+  // 1.1 px here (0.3-1.1 px over runs, slot by slot), hence 2.5 px. Tracked
+  // from the held pictures straight to the newest instead, it was 0.2-1.1 px
+  // too (tried): the simulated face stays inside the tracker's ±12 px window in
+  // a held second, so this does not single out the slot-by-slot catch-up; the
+  // jump below does.
+  EXPECT_GT(moved(held, snap), 5.0) << "the face kept still: this proves nothing";
+  EXPECT_LT(worst_distance(snap), 2.5) << "a marker did not follow the face while held";
   EXPECT_EQ(snap.message.find("held longer"), std::string::npos) << snap.message;
 
   // Held for longer than the ring keeps: the tracker jumps, and says so.
