@@ -160,7 +160,7 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
         pending_calibration_.reset();
       }
     }
-    if (!fresh && commands.empty()) {  // held, and nothing clicked
+    if (!fresh && commands.empty() && waiting.empty()) {  // held, and nothing clicked
       std::this_thread::sleep_for(2ms);
       continue;
     }
