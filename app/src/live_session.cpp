@@ -235,8 +235,7 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
     }
     std::vector<vision::Vec2> truth[2];
     if (fresh) {
-      tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
-                      slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+      track(slot);
       if (devices_.rig) {  // where the simulated markers really are in these pictures
         for (int c = 0; c < 2; ++c) {
           if (!slot.has_frame[c]) continue;
@@ -269,6 +268,11 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
   pictures_held_ = false;  // these devices' pictures, held or not, are gone
 }
 
+void LiveSession::track(const capture::AvSlot& slot) {
+  tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
+                  slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+}
+
 void LiveSession::catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot,
                            int64_t& last) {
   // Every slot the ring still has after the held one, in order, until the
@@ -277,8 +281,7 @@ void LiveSession::catch_up(const CaptureSession& capture, int64_t held, capture:
   capture::AvRing::Reader reader{held + 1, 0};
   while (workers_running_ && reader.next < capture.ring().written() &&
          capture.ring().read(reader, slot)) {
-    tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
-                    slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+    track(slot);
     last = slot.index;
   }
   if (reader.dropped > 0) {

@@ -76,6 +76,8 @@ class LiveSession {
 
  private:
   void vision_loop(std::shared_ptr<CaptureSession> capture);
+  // The markers in this slot's pictures (the vision worker's).
+  void track(const capture::AvSlot& slot);
   // After the pictures were held on slot `held`: tracks the slots since, into `slot`.
   void catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot, int64_t& last);
   void audio_loop(std::shared_ptr<CaptureSession> capture);

@@ -1,6 +1,5 @@
 #include "capture/av_ring.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace speechface::capture {
@@ -19,7 +18,7 @@ AvRing::AvRing(size_t capacity, const AvSlot& prototype) {
       s.frames[c].info = prototype.frames[c].info;
       s.frames[c].image.pixels.reserve(prototype.frames[c].image.pixels.size());
     }
-    s.audio.reserve(std::max(prototype.audio.size(), prototype.audio.capacity()));
+    s.audio.reserve(prototype.audio.capacity());
   }
 }
 

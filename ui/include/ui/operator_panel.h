@@ -28,7 +28,6 @@ struct MarkerLabel {
 // Where a camera view was drawn and which part of the picture it shows: image
 // pixel (x, y) is at screen (rect.x + (x - image_x0) * scale, rect.y + (y -
 // image_y0) * scale). Zoomed out fully, image_x0 = image_y0 = 0.
-
 struct ViewPlacement {
   ScreenRect rect;
   float scale = 1;  // screen pixels per image pixel
