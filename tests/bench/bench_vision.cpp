@@ -84,17 +84,35 @@ BENCHMARK(BM_Baseline_TwoFramesToGrey)->Unit(benchmark::kMillisecond);
 void BM_RenderVirtualFrame(benchmark::State& state) {
   Scene& s = scene();
   uint64_t k = 0;
+  capture::Image out;  // reused, as the virtual camera renders into its frame
   for (auto _ : state) {
     RigState st;
     st.t_s = static_cast<double>(k) / 60;
-    benchmark::DoNotOptimize(s.rig.render(0, st, k++).pixels.data());
+    s.rig.render(0, st, k++, out);
+    benchmark::DoNotOptimize(out.pixels.data());
   }
 }
 BENCHMARK(BM_RenderVirtualFrame)->Unit(benchmark::kMillisecond);
 
+// The least any camera backend does per frame: copy a 648×484 colour frame
+// into the buffer it hands over.
+void BM_Baseline_CopyFrame(benchmark::State& state) {
+  const capture::Image& src = scene().frames[0][0];
+  capture::Image out(src.width, src.height, src.format);
+  for (auto _ : state) {
+    std::memcpy(out.pixels.data(), src.pixels.data(), src.pixels.size());
+    benchmark::DoNotOptimize(out.pixels.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_Baseline_CopyFrame)->Unit(benchmark::kMillisecond);
+
 const bool kRatios = [] {
   bench::report_ratio("track+triangulate / two frames to grey", "BM_TrackAndTriangulate27Markers",
                       "BM_Baseline_TwoFramesToGrey", "tracking under 3 ms a frame pair");
+  bench::report_ratio("virtual camera frame / frame copy", "BM_RenderVirtualFrame",
+                      "BM_Baseline_CopyFrame",
+                      "none: the simulated rig's cost on the live machine");
   return true;
 }();
 

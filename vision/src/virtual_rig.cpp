@@ -246,20 +246,40 @@ void VirtualRig::render(int camera, const RigState& state, uint64_t frame_index,
   cv::fillConvexPoly(mask, outline, cv::Scalar(255), cv::LINE_AA);
   const Vec2 c = ip[centre_i];
   const cv::RotatedRect ell = cv::fitEllipse(outline);
-  const cv::Rect box = cv::boundingRect(outline) & cv::Rect(0, 0, W, H);
+  const cv::Rect frame(0, 0, W, H);
+  const cv::Rect box = cv::boundingRect(outline) & frame;
+  // Shade 1 − 0.35·min(1, dx² + dy²), dx and dy relative to the ellipse's half axes.
+  thread_local std::vector<float> dx2;
+  dx2.resize(static_cast<size_t>(std::max(0, box.width)));
+  for (int x = 0; x < box.width; ++x) {
+    const double dx = (box.x + x - c.x) / (ell.size.width / 2);
+    dx2[static_cast<size_t>(x)] = static_cast<float>(dx * dx);
+  }
   for (int y = box.y; y < box.y + box.height; ++y) {
-    const uint8_t* mk = mask.ptr<uint8_t>(y);
-    cv::Vec3f* row = img.ptr<cv::Vec3f>(y);
-    for (int x = box.x; x < box.x + box.width; ++x) {
+    const uint8_t* mk = mask.ptr<uint8_t>(y) + box.x;
+    cv::Vec3f* row = img.ptr<cv::Vec3f>(y) + box.x;
+    const double dy = (y - c.y) / (ell.size.height / 2);
+    const float dy2 = static_cast<float>(dy * dy);
+    for (int x = 0; x < box.width; ++x) {
       if (!mk[x]) continue;
-      const double dx = (x - c.x) / (ell.size.width / 2), dy = (y - c.y) / (ell.size.height / 2);
-      const float shade = static_cast<float>(1.0 - 0.35 * std::min(1.0, dx * dx + dy * dy));
-      const float a = mk[x] / 255.0f;
+      const float shade = 1.0f - 0.35f * std::min(1.0f, dx2[static_cast<size_t>(x)] + dy2);
+      const float a = mk[x] * (1.0f / 255.0f);
       row[x] = row[x] * (1 - a) + skin * (shade * a);
     }
   }
+  // What is drawn on the flat background from here on lies inside `drawn`:
+  // the optics need to blur only there (a flat colour blurs to itself).
+  cv::Rect drawn = box;
+  const auto include = [&](const Vec2& p, double r) {
+    const int x0 = static_cast<int>(std::floor(p.x - r)),
+              y0 = static_cast<int>(std::floor(p.y - r));
+    const int x1 = static_cast<int>(std::ceil(p.x + r)), y1 = static_cast<int>(std::ceil(p.y + r));
+    drawn |= cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) & frame;
+  };
   // Eyes and brows (not tracked; they make the face a face).
   for (size_t e = eyes0; e < eyes0 + 4; e += 2) {
+    include(ip[e], 15);
+    include(ip[e + 1], 21);
     cv::ellipse(img, P(e), cv::Size(14, 6), 0, 0, 360, cv::Scalar(235, 235, 240), cv::FILLED,
                 cv::LINE_AA);
     cv::circle(img, P(e), 5, cv::Scalar(60, 50, 40), cv::FILLED, cv::LINE_AA);
@@ -268,12 +288,18 @@ void VirtualRig::render(int camera, const RigState& state, uint64_t frame_index,
   }
   // Lips and the mouth opening between them.
   std::vector<cv::Point> lips;
-  for (size_t i = lips0; i < lips0 + 8; ++i) lips.push_back(P(i));
+  for (size_t i = lips0; i < lips0 + 8; ++i) {
+    lips.push_back(P(i));
+    include(ip[i], 2);
+  }
   cv::fillPoly(img, std::vector<std::vector<cv::Point>>{lips}, cv::Scalar(100, 95, 170),
                cv::LINE_AA);
   if (hole1 > hole0) {
     std::vector<cv::Point> hole;
-    for (size_t i = hole0; i < hole1; ++i) hole.push_back(P(i));
+    for (size_t i = hole0; i < hole1; ++i) {
+      hole.push_back(P(i));
+      include(ip[i], 2);
+    }
     cv::fillConvexPoly(img, hole, cv::Scalar(35, 30, 45), cv::LINE_AA);
   }
   // Markers: dark blue-green discs of radius f·r/Z at their projected centres.
@@ -281,15 +307,17 @@ void VirtualRig::render(int camera, const RigState& state, uint64_t frame_index,
   for (size_t i = 0; i < m.size(); ++i) {
     const double z = in_cam[markers0 + i].z;
     if (z <= 0 || hidden[i]) continue;
-    draw_disc(img, ip[markers0 + i], options_.focal_px * options_.marker_radius_mm / z,
-              cv::Vec3f(120, 70, 20));
+    const double r = options_.focal_px * options_.marker_radius_mm / z;
+    draw_disc(img, ip[markers0 + i], r, cv::Vec3f(120, 70, 20));
+    include(ip[markers0 + i], r + 2);
   }
   // Occluders: a finger-coloured disc over whatever lies behind it.
   for (size_t i = 0; i < state.occluders.size(); ++i) {
     const double z = in_cam[occl0 + i].z;
     if (z > 0) {
-      draw_disc(img, ip[occl0 + i], options_.focal_px * state.occluders[i].radius_mm / z,
-                cv::Vec3f(110, 140, 200));
+      const double r = options_.focal_px * state.occluders[i].radius_mm / z;
+      draw_disc(img, ip[occl0 + i], r, cv::Vec3f(110, 140, 200));
+      include(ip[occl0 + i], r + 2);
     }
   }
   // A chessboard held up in front of it all.
@@ -312,16 +340,26 @@ void VirtualRig::render(int camera, const RigState& state, uint64_t frame_index,
       std::vector<cv::Point2f> outline_px;
       for (const Vec2& q : project(k, edge))
         outline_px.emplace_back(static_cast<float>(q.x), static_cast<float>(q.y));
-      detail::draw_chessboard(img, rays(camera).rays, Tb, b,
-                              cv::boundingRect(outline_px) & cv::Rect(0, 0, W, H));
+      const cv::Rect board_box = cv::boundingRect(outline_px) & frame;
+      detail::draw_chessboard(img, rays(camera).rays, Tb, b, board_box);
+      drawn |= board_box;
     }
   }
   // Lighting change, optics and sensor.
+  // gain · (blur(img) + noise / gain): the gain is applied as the frame becomes
+  // 8-bit, in the same pass.
   const double gain =
       1.0 + options_.lighting_change * std::sin(2 * std::numbers::pi * 0.3 * state.t_s);
-  img *= gain;
-  if (options_.blur_sigma_px > 0)
-    cv::GaussianBlur(img, img, cv::Size(0, 0), options_.blur_sigma_px);
+  if (options_.blur_sigma_px > 0 && !drawn.empty()) {
+    // OpenCV's kernel for float images reaches 4σ; the region it reads beyond
+    // `drawn` is background, and outside `drawn` the blur would change nothing.
+    const int reach = static_cast<int>(std::ceil(4 * options_.blur_sigma_px)) + 1;
+    const cv::Rect roi = cv::Rect(drawn.x - reach, drawn.y - reach, drawn.width + 2 * reach,
+                                  drawn.height + 2 * reach) &
+                         frame;
+    cv::Mat part = img(roi);
+    cv::GaussianBlur(part, part, cv::Size(0, 0), options_.blur_sigma_px);
+  }
   // Sensor noise: the bank, read at a per-frame offset (the same frame index
   // always gets the same noise).
   const cv::Mat& bank = noise_bank();
@@ -329,15 +367,15 @@ void VirtualRig::render(int camera, const RigState& state, uint64_t frame_index,
   if (bank.cols > W && bank.rows > H) {
     const int ox = static_cast<int>((h >> 17) % static_cast<uint64_t>(bank.cols - W));
     const int oy = static_cast<int>((h >> 41) % static_cast<uint64_t>(bank.rows - H));
-    cv::scaleAdd(bank(cv::Rect(ox, oy, W, H)), options_.noise_sd, img, img);
+    cv::scaleAdd(bank(cv::Rect(ox, oy, W, H)), options_.noise_sd / gain, img, img);
   } else {  // frames larger than the bank: fresh noise
     thread_local cv::Mat noise;
     noise.create(H, W, CV_32FC3);
     cv::RNG rng(h);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sd);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sd / gain);
     img += noise;
   }
-  img.convertTo(bgr8, CV_8UC3);
+  img.convertTo(bgr8, CV_8UC3, gain);
   const auto format = options_.colour ? capture::PixelFormat::kRgb8 : capture::PixelFormat::kMono8;
   if (out.width != W || out.height != H || out.format != format) out = capture::Image(W, H, format);
   cv::Mat dst(H, W, options_.colour ? CV_8UC3 : CV_8UC1, out.pixels.data());
