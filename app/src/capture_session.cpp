@@ -29,6 +29,12 @@ CaptureSession::~CaptureSession() {
   stop();
 }
 
+double CaptureSession::video_kept_s() const {
+  if (!ring_ || descriptions_.empty() || descriptions_.front().fps <= 0)
+    return options_.ring_seconds;
+  return static_cast<double>(ring_->capacity()) / descriptions_.front().fps;
+}
+
 std::vector<capture::CameraDescription> CaptureSession::camera_descriptions() const {
   return descriptions_;
 }

@@ -65,6 +65,8 @@ class CaptureSession {
   void start();
   void stop();
   const capture::AvRing& ring() const { return *ring_; }
+  // How long the ring keeps video, in seconds at the cameras' frame rate (after start()).
+  double video_kept_s() const;
   // A slot shaped like the ring's, to read into.
   capture::AvSlot slot_prototype() const { return prototype_; }
   SessionStatus status() const;

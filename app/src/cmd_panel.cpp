@@ -42,6 +42,11 @@ void add_device_options(CLI::App* c, PanelAppOptions& o) {
                 "Takes of each sentence, in random order (§4: 5)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  c->add_option("--sim-sway", o.live.sim_sway,
+                "How far the simulated speaker's head moves about: 1 a gentle sway, 0 still, "
+                "more a restless speaker (to practise placing markers on held pictures, H)")
+      ->check(CLI::Range(0.0, 20.0))
+      ->capture_default_str();
   c->add_option("--state", o.state_file,
                 "Write the panel's state as JSON here, ten times a second");
   c->add_option("--size", o.width, "Window width")->check(CLI::Range(800, 7680));

@@ -43,11 +43,11 @@ struct RecordArgs {
 // stand in for the operator's clicks (sim_init.csv), with the rig's exact
 // calibration (sim_calibration.yml), so the take can be tracked headless.
 void write_simulated_init(const std::filesystem::path& dir, const vision::VirtualRig& rig,
-                          const audio::SpeakerTimeline& speaker, bool head_motion) {
+                          const audio::SpeakerTimeline& speaker, double sway) {
   capture::TakeReader take(dir);
   if (take.frames().empty()) return;
   const double t_s = static_cast<double>(take.frames().front().device_t_ns) / 1e9;
-  const vision::RigState state = simulated_state(speaker, t_s, head_motion);
+  const vision::RigState state = simulated_state(speaker, t_s, sway);
   vision::MarkerInit init;
   for (int c = 0; c < 2; ++c) {
     for (const vision::Vec2& p : rig.marker_pixels(c, state)) init.positions[c].push_back(p);
@@ -135,7 +135,7 @@ void run_record(const RecordArgs& a) {
   session.stop();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (rig && a.cameras.size() == 2) write_simulated_init(a.out, *rig, *speaker, sim.head_motion);
+  if (rig && a.cameras.size() == 2) write_simulated_init(a.out, *rig, *speaker, sim.sway);
   std::printf("take %s: %s\n", a.out.c_str(), status.c_str());
   print_take_summary(stdout, capture::TakeReader(a.out).summarize());
   if (!stop_reason.empty()) throw std::runtime_error("the take stopped early: " + stop_reason);

@@ -1,5 +1,6 @@
 #include "devices.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -18,19 +19,22 @@ int64_t simulated_sample_now(const std::atomic<int64_t>& epoch,
   return (capture::monotonic_ns() - epoch.load()) * speaker.sample_rate_hz() / 1'000'000'000LL;
 }
 
-vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s,
-                                 bool head_motion, bool chessboard) {
+vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s, double sway,
+                                 bool chessboard) {
   vision::RigState s;
   if (chessboard) s.chessboard = vision::waved_chessboard(t_s);
   s.t_s = t_s;
   s.lips_mm = speaker.lips_at(t_s);
-  if (head_motion) {
-    const double w = 2 * std::numbers::pi, deg = std::numbers::pi / 180;
+  if (sway != 0) {
+    // It turns no further than a gentle sway: the tracker keeps each marker's
+    // first template, and a head turned far changes what is around a marker.
+    const double w = 2 * std::numbers::pi, deg = std::min(sway, 1.0) * std::numbers::pi / 180;
     s.head_motion.R = vision::Mat3::rotation({1.5 * deg * std::sin(w * 0.21 * t_s),
                                               2.0 * deg * std::sin(w * 0.13 * t_s + 1),
                                               1.0 * deg * std::sin(w * 0.17 * t_s + 2)});
-    s.head_motion.t = {3 * std::sin(w * 0.11 * t_s), 2 * std::sin(w * 0.19 * t_s + 0.5),
-                       3 * std::sin(w * 0.07 * t_s + 1)};
+    s.head_motion.t = vision::Vec3{3 * std::sin(w * 0.11 * t_s), 2 * std::sin(w * 0.19 * t_s + 0.5),
+                                   3 * std::sin(w * 0.07 * t_s + 1)} *
+                      sway;
   }
   return s;
 }
@@ -40,7 +44,7 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
   Devices d;
   auto epoch = std::make_shared<std::atomic<int64_t>>(0);  // the simulated devices' shared clock
   d.sim_epoch = epoch;
-  d.sim_head_motion = sim.head_motion;
+  d.sim_sway = sim.sway;
   d.sim_chessboard = std::make_shared<std::atomic<bool>>(false);
   auto need_speaker = [&] {
     if (!d.speaker) {
@@ -65,7 +69,7 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
             vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv")), o);
       }
       auto speaker = d.speaker;
-      const bool sway = sim.head_motion;
+      const double sway = sim.sway;
       auto board = d.sim_chessboard;
       auto cam = std::make_unique<vision::VirtualCamera>(
           d.rig, std::stoi(arg),

@@ -24,7 +24,10 @@ namespace speechface::app {
 
 struct SimulationOptions {
   std::vector<std::string> sentences;  // what the simulated speaker says
-  bool head_motion = true;             // gentle sway, as a speaker without a head-rest
+  // How the head moves: 1 sways gently (±2-3 mm, turning ±1-2°), as a speaker
+  // without a head-rest; 0 holds it still; more moves it that many times as far
+  // about, a restless speaker (it turns no further).
+  double sway = 1.0;
   bool colour = true;
   unsigned seed = 1;
   int cycles = 1;                // times round the script before it repeats exactly
@@ -38,7 +41,7 @@ struct Devices {
   std::shared_ptr<const audio::SpeakerTimeline> speaker;
   std::shared_ptr<const vision::VirtualRig> rig;
   std::shared_ptr<std::atomic<int64_t>> sim_epoch;  // the simulated devices' clock origin
-  bool sim_head_motion = false;
+  double sim_sway = 0;                              // SimulationOptions::sway
   // Whether the simulated operator holds a chessboard before the face (calibration).
   std::shared_ptr<std::atomic<bool>> sim_chessboard;
 };
@@ -52,9 +55,10 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
 int64_t simulated_sample_now(const std::atomic<int64_t>& epoch,
                              const audio::SpeakerTimeline& speaker);
 
-// The simulated rig's state at time t: the speaker's lips, a gentle sway and,
-// when `chessboard`, the operator's board waved before the face.
-vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s,
-                                 bool head_motion, bool chessboard = false);
+// The simulated rig's state at time t: the speaker's lips, the head's sway
+// (SimulationOptions::sway) and, when `chessboard`, the operator's board waved
+// before the face.
+vision::RigState simulated_state(const audio::SpeakerTimeline& speaker, double t_s, double sway,
+                                 bool chessboard = false);
 
 }  // namespace speechface::app

@@ -125,7 +125,8 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
     return true;
   };
   int64_t last = -1;
-  int64_t held = -1;  // the slot the pictures are held on (H), or -1
+  int64_t held = -1;        // the slot the pictures are held on (H), or -1
+  int64_t board_slot = -1;  // the slot the last chessboard pair was taken from
   while (workers_running_) {
     bool hold = false;
     {
@@ -209,7 +210,7 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                        }
                        const double t = static_cast<double>(slot.frames[0].info.device_t_ns) / 1e9;
                        const vision::RigState st =
-                           simulated_state(*devices_.speaker, t, devices_.sim_head_motion);
+                           simulated_state(*devices_.speaker, t, devices_.sim_sway);
                        for (int c = 0; c < 2; ++c) {
                          const auto px = devices_.rig->marker_pixels(c, st);
                          for (size_t m = 0; m < px.size(); ++m)
@@ -222,6 +223,14 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                          message_ = "a chessboard pair needs a picture from both cameras";
                          return;
                        }
+                       if (slot.index == board_slot) {  // held: the same pictures again
+                         std::lock_guard lock(mutex_);
+                         message_ =
+                             "this pair was captured already: the pictures are held (H); let "
+                             "them go, move the board, then capture again";
+                         return;
+                       }
+                       board_slot = slot.index;
                        auto pair = std::make_shared<std::array<capture::Image, 2>>(
                            std::array{slot.frames[0].image, slot.frames[1].image});
                        post_job("saving a chessboard pair", [this, pair, p] {
@@ -241,7 +250,7 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
           if (!slot.has_frame[c]) continue;
           const double t = static_cast<double>(slot.frames[c].info.device_t_ns) / 1e9;
           truth[c] = devices_.rig->marker_pixels(
-              c, simulated_state(*devices_.speaker, t, devices_.sim_head_motion));
+              c, simulated_state(*devices_.speaker, t, devices_.sim_sway));
         }
       }
       for (int c = 0; c < 2; ++c)  // outside the lock: the panel thread waits for none of it

@@ -47,6 +47,7 @@ struct LiveOptions {
   std::string audio_out = "default";  // the ALSA device the delayed speech plays on
   std::filesystem::path script;       // sentences to record (empty: the paper's five, Table 1)
   int repetitions = 5;                // §4: each sentence five times, in random order
+  double sim_sway = 1.0;              // the simulated head's motion (SimulationOptions::sway)
 };
 
 class LiveSession {

@@ -54,6 +54,7 @@ void LiveSession::open_capture(const ui::UseDevices& want) {
   sim.sentences = script_;
   sim.cycles = 5;  // each repetition of a sentence said differently, as a person would
   sim.pace_microphone = options_.pace_microphone;
+  sim.sway = options_.sim_sway;
   capture::CameraSettings settings;
   settings.fps = want.frame_rate;
   Devices devices = open_devices(want.cameras, want.microphone, settings, sim);

@@ -97,7 +97,7 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
       pictures_held_
           ? std::chrono::duration<double>(std::chrono::steady_clock::now() - held_since_).count()
           : 0;
-  s.video_kept_s = SessionOptions{}.ring_seconds;
+  s.video_kept_s = capture_ ? capture_->video_kept_s() : SessionOptions{}.ring_seconds;
   s.markers_ready = markers_ready_;
   s.next_marker = next_marker_;
   s.next_camera = next_camera_;

@@ -50,6 +50,33 @@ TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
       120s);
   EXPECT_TRUE(snap.chessboard_held);
   EXPECT_GE(snap.chessboard_pairs, 10) << snap.message;
+
+  // With the pictures held (H), their pair is captured once; again, it would
+  // only count the same view twice, and the operator is told what to do.
+  session.handle(ui::HoldPictures{true});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  ASSERT_TRUE(snap.pictures_held);
+  session.handle(ui::CaptureChessboardPair{snap.board_cols, snap.board_rows});
+  std::this_thread::sleep_for(300ms);  // the pair's job starts
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.job.empty(); }, 60s);
+  const int held_once = snap.chessboard_pairs;
+  session.handle(ui::CaptureChessboardPair{snap.board_cols, snap.board_rows});
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) {
+        return s.message.find("captured already") != s.message.npos;
+      },
+      5s);
+  EXPECT_NE(snap.message.find("this pair was captured already: the pictures are held (H)"),
+            std::string::npos)
+      << snap.message;
+  std::this_thread::sleep_for(300ms);
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.job.empty(); }, 60s);
+  EXPECT_EQ(snap.chessboard_pairs, held_once);
+  session.handle(ui::HoldPictures{false});
   session.handle(ui::RunCalibration{snap.board_cols, snap.board_rows, snap.board_square_mm});
   snap = wait_for(
       session,

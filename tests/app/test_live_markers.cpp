@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "live_session_waits.h"
+#include "vision/marker_tracker.h"
 
 namespace speechface {
 namespace {
@@ -97,7 +98,7 @@ TEST(LiveMarkers, ClickedOnHeldPicturesTheyAreTrackedThroughTheVideoMissed) {
   // from the held pictures straight to the newest instead, it was 0.2-1.1 px
   // too (tried): the simulated face stays inside the tracker's ±12 px window in
   // a held second, so this does not single out the slot-by-slot catch-up; the
-  // jump below does.
+  // restless head below does.
   EXPECT_GT(moved(held, snap), 5.0) << "the face kept still: this proves nothing";
   EXPECT_LT(worst_distance(snap), 2.5) << "a marker did not follow the face while held";
   EXPECT_EQ(snap.message.find("held longer"), std::string::npos) << snap.message;
@@ -118,6 +119,42 @@ TEST(LiveMarkers, ClickedOnHeldPicturesTheyAreTrackedThroughTheVideoMissed) {
       [](const ui::PanelSnapshot& s) { return s.message.find("held longer") != std::string::npos; },
       2s);
   EXPECT_NE(snap.message.find("the tracker jumped"), std::string::npos) << snap.message;
+}
+
+// A restless speaker (the simulated head sways eight times as far and fast)
+// moves further while the pictures are held than the tracker searches from a
+// marker's last position (±12 px). Tracked straight from the held pictures to
+// the newest, the markers would be lost or caught on a neighbour (tried: 37-45
+// px off); frame by frame through the video the ring kept, they follow the head.
+TEST(LiveMarkers, ARestlessHeadThatMovedBeyondTheSearchWhileHeldIsFollowed) {
+  app::LiveOptions o = quiet_simulated_rig("live-hold-restless");
+  o.sim_sway = 8;
+  app::LiveSession session(o);
+  ui::PanelSnapshot snap = wait_for(session, both_pictures, 60s);
+  ASSERT_TRUE(both_pictures(snap)) << "no pictures from the simulated rig";
+  session.handle(ui::HoldPictures{true});
+  const ui::PanelSnapshot held = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  ASSERT_TRUE(held.pictures_held);
+  place_all_on(session, held);
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.markers_ready; }, 5s);
+  ASSERT_TRUE(snap.markers_ready);
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.held_s > 1.5; }, 5s);
+  session.handle(ui::HoldPictures{false});
+  snap = wait_for(
+      session,
+      [&](const ui::PanelSnapshot& s) {
+        return !s.pictures_held && s.views[0].version > held.views[0].version + 2 &&
+               s.views[1].version > held.views[1].version + 2;
+      },
+      5s);
+  ASSERT_FALSE(snap.pictures_held);
+  const int search = vision::TrackerOptions{}.search_radius_px;
+  EXPECT_GT(moved(held, snap), 2.0 * search) << "the head did not move beyond the search window";
+  EXPECT_LT(worst_distance(snap), 2.5) << "a marker did not follow the head while held";
+  EXPECT_EQ(snap.message.find("held longer"), std::string::npos) << snap.message;
 }
 
 }  // namespace

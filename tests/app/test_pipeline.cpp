@@ -42,7 +42,7 @@ TEST(Pipeline, RecordedSimulatedTakesBecomeACorpusWithTheSpeakersLips) {
   // The first frame's truth stands in for the operator's clicks.
   const auto t0 = static_cast<double>(take.frames().front().device_t_ns) / 1e9;
   vision::MarkerInit init;
-  const vision::RigState s0 = app::simulated_state(*speaker, t0, true);
+  const vision::RigState s0 = app::simulated_state(*speaker, t0, 1.0);
   for (int c = 0; c < 2; ++c) {
     for (const auto& p : rig->marker_pixels(c, s0)) init.positions[c].push_back(p);
   }
@@ -107,6 +107,22 @@ TEST(Pipeline, RecordedSimulatedTakesBecomeACorpusWithTheSpeakersLips) {
   ASSERT_EQ(corpus.takes.size(), 1u);
   const auto takes = audio::load_corpus(corpus, audio::FeatureOptions{});
   EXPECT_NEAR(static_cast<double>(takes[0].features.rows), 240.0, 2.0);
+}
+
+// How long the AV ring keeps video (the panel's hold, H, may last that long)
+// follows the cameras' frame rate: 2 s of it, and never under 8 frames.
+TEST(Pipeline, TheRingKeepsTwoSecondsOfVideoAtTheCamerasRate) {
+  for (const auto& [fps, kept_s] : {std::pair{60.0, 2.0}, {30.0, 2.0}, {2.0, 4.0}}) {
+    app::SimulationOptions sim;
+    sim.sentences = {"Pizzerias are convenient for a quick lunch."};
+    capture::CameraSettings settings;
+    settings.fps = fps;
+    app::Devices d = app::open_devices({"virtual:0", "virtual:1"}, "none", settings, sim);
+    app::CaptureSession session(std::move(d.cameras), std::move(d.microphone));
+    session.start();
+    EXPECT_DOUBLE_EQ(session.video_kept_s(), kept_s) << fps << " fps";
+    session.stop();
+  }
 }
 
 }  // namespace
