@@ -2,6 +2,7 @@
 // speaker's known lips.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -123,6 +124,92 @@ TEST(Pipeline, TheRingKeepsTwoSecondsOfVideoAtTheCamerasRate) {
     EXPECT_DOUBLE_EQ(session.video_kept_s(), kept_s) << fps << " fps";
     session.stop();
   }
+}
+
+// A microphone that can be unplugged: then its reads fail, as ALSA's do for a
+// device that is gone. (No sound card here: the simulated microphone speaks
+// until then.)
+class UnpluggableMicrophone : public capture::Microphone {
+ public:
+  explicit UnpluggableMicrophone(std::unique_ptr<capture::Microphone> inner)
+      : inner_(std::move(inner)) {}
+  void unplug() { unplugged_ = true; }
+  capture::MicrophoneDescription description() const override { return inner_->description(); }
+  void start() override { inner_->start(); }
+  capture::GrabStatus read(capture::AudioChunk& out, int timeout_ms) override {
+    if (unplugged_) return capture::GrabStatus::kError;
+    return inner_->read(out, timeout_ms);
+  }
+  void stop() override { inner_->stop(); }
+  capture::MicrophoneCounters counters() const override { return inner_->counters(); }
+  std::string last_error() const override {
+    return unplugged_ ? "No such device (unplugged)" : inner_->last_error();
+  }
+
+ private:
+  std::unique_ptr<capture::Microphone> inner_;
+  std::atomic<bool> unplugged_{false};
+};
+
+// A microphone that stops mid-take is reported with its reason, the take
+// lists where it ended, and the cameras go on filling the ring and the take.
+TEST(Pipeline, AMicrophoneThatStopsMidTakeIsReportedAndTheCamerasGoOn) {
+  const auto root = test::fresh_temp_dir("pipeline-mic-ends");
+  app::SimulationOptions sim;
+  sim.sentences = {"Pizzerias are convenient for a quick lunch."};
+  app::Devices d = app::open_devices({"virtual:0", "virtual:1"}, "virtual", {}, sim);
+  auto owned = std::make_unique<UnpluggableMicrophone>(std::move(d.microphone));
+  UnpluggableMicrophone& mic = *owned;
+  app::CaptureSession session(std::move(d.cameras), std::move(owned));
+  session.start();
+  ASSERT_TRUE(session.wait_until_streaming(10, 10));
+  capture::TakeInfo info;
+  info.sentence = sim.sentences[0];
+  session.start_recording(root / "take", info, 180);
+  while (session.status().recorded_slots < 60)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(session.status().microphone.running);
+  mic.unplug();  // a second into the take
+  while (session.status().recorded_slots < 180)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(session.stop_recording(), "complete");
+  const app::SessionStatus st = session.status();
+  EXPECT_FALSE(st.microphone.running);
+  EXPECT_NE(st.microphone.error.find("No such device (unplugged)"), std::string::npos)
+      << st.microphone.error;
+  for (const auto& c : st.cameras) EXPECT_TRUE(c.running) << c.error;
+  session.stop();
+
+  capture::TakeReader take(root / "take");
+  const capture::TakeSummary s = take.summarize();
+  EXPECT_EQ(s.slots, 180);
+  EXPECT_GE(s.pairs, 175) << "the cameras did not go on";
+  // Where the microphone ended is in the take, with the reason.
+  int64_t ended_ns = -1;
+  for (const capture::Gap& g : take.gaps()) {
+    if (g.kind == capture::GapKind::kDeviceEnded && g.device == -1) {
+      EXPECT_EQ(ended_ns, -1) << "the microphone ended twice";
+      ended_ns = g.from_t_ns;
+      EXPECT_NE(g.reason.find("unplugged"), std::string::npos) << g.reason;
+    }
+  }
+  ASSERT_GE(ended_ns, 0) << "the take does not say the microphone ended";
+  // The audio keeps the video's timeline: the slots after the end still span
+  // their 1/60 s, every sample of it listed as lost (silence in audio.wav).
+  ASSERT_EQ(take.slots().size(), 180u);
+  const int64_t period_ns = 1'000'000'000 / 60;
+  int64_t lost_listed = 0, slots_before = 0;
+  for (const capture::Gap& g : take.gaps()) {
+    if (g.kind != capture::GapKind::kAudioSamples) continue;
+    lost_listed += g.count;
+    EXPECT_GT(g.to_t_ns, ended_ns - 3 * period_ns) << "audio lost before the microphone ended";
+  }
+  for (const auto& slot : take.slots()) slots_before += slot.t_ns + period_ns < ended_ns;
+  EXPECT_GE(slots_before, 55) << "the microphone ended a second into the take";
+  EXPECT_GT(lost_listed, 0);
+  EXPECT_EQ(s.audio_lost_samples, lost_listed);
+  EXPECT_NEAR(static_cast<double>(lost_listed),
+              (180.0 - static_cast<double>(slots_before)) * 16000 / 60, 3 * 16000 / 60);
 }
 
 }  // namespace
