@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <deque>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -18,10 +19,12 @@ namespace speechface::app {
 namespace {
 
 // Where a frame's time goes, averaged over the last second. face: deforming
-// the mesh for the newest lips; the GL work is queued during ui and done in
-// swap, where llvmpipe rasterises the whole frame.
+// the mesh for the newest lips; ui: building the panel and queuing the frame's
+// GL work; swap: waiting for what is left of its rasterising (llvmpipe does it
+// on its own threads, while the next frame's panel is built) and showing it.
 struct FrameCost {
   double poll_ms = 0, face_ms = 0, ui_ms = 0, swap_ms = 0;
+  std::deque<double> fps_seconds;  // the frame rate of each of the last ten seconds
 };
 
 void write_state(const std::string& path, const ui::PanelSnapshot& s,
@@ -30,6 +33,7 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   nlohmann::json j;
   j["frames"] = frames;
   j["ui_fps"] = s.ui_fps;
+  j["fps_seconds"] = cost.fps_seconds;
   j["frame_ms"] = {
       {"poll", cost.poll_ms}, {"face", cost.face_ms}, {"ui", cost.ui_ms}, {"swap", cost.swap_ms}};
   j["simulated"] = s.simulated;
@@ -165,8 +169,12 @@ int run_panel(const PanelAppOptions& o) {
   const auto ms = [](auto a, auto b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
-  while (!window.should_close()) {
-    const auto frame_start = Clock::now();
+  // A frame's panel is built while the frame before it is still being
+  // rasterised: software GL (llvmpipe) does that on its own threads once the
+  // frame is flushed, so the two overlap, and the swap that shows a frame waits
+  // only for what is left of it.
+  const auto build_panel = [&] {
+    const auto start = Clock::now();
     window.poll();
     const auto t_poll = Clock::now();
     session.snapshot(snap);
@@ -178,7 +186,11 @@ int run_panel(const PanelAppOptions& o) {
     window.new_frame();
     commands.clear();
     panel.draw(snap, commands);
-    const auto t_drawn = Clock::now();
+    cost_sum.poll_ms += ms(start, t_poll);
+    cost_sum.ui_ms += ms(t_poll, Clock::now());
+  };
+  build_panel();
+  while (!window.should_close()) {
     // Live, the face waits for the next prediction, so that drawing and showing
     // it is all that comes between the two; otherwise the frame is paced at its
     // end, so that the next one starts with the newest input.
@@ -199,17 +211,13 @@ int run_panel(const PanelAppOptions& o) {
       renderer.draw(view, bg);
       target.end();
     });
+    window.flush();  // rasterising starts
     const auto t_ui = Clock::now();
     ++frames;
     const bool last = o.frames > 0 && frames >= o.frames;
     if (last && !o.screenshot.empty()) render::write_png(o.screenshot, window.read_back());
-    window.present();
-    const auto t_swap = Clock::now();
-    session.face_shown(audio_ns, capture::monotonic_ns());
-    cost_sum.poll_ms += ms(frame_start, t_poll);
     cost_sum.face_ms += ms(t_face, t_faced);
-    cost_sum.ui_ms += ms(t_poll, t_drawn) + ms(t_faced, t_ui);
-    cost_sum.swap_ms += ms(t_ui, t_swap);
+    cost_sum.ui_ms += ms(t_faced, t_ui);
     for (const auto& c : commands) {
       if (const auto* orbit = std::get_if<ui::OrbitFace>(&c)) {
         view.yaw_deg = orbit->yaw;
@@ -225,8 +233,12 @@ int run_panel(const PanelAppOptions& o) {
     const auto now = Clock::now();
     if (now - fps_mark >= std::chrono::seconds(1)) {
       ui_fps = fps_frames / std::chrono::duration<double>(now - fps_mark).count();
-      cost = {cost_sum.poll_ms / fps_frames, cost_sum.face_ms / fps_frames,
-              cost_sum.ui_ms / fps_frames, cost_sum.swap_ms / fps_frames};
+      cost.poll_ms = cost_sum.poll_ms / fps_frames;
+      cost.face_ms = cost_sum.face_ms / fps_frames;
+      cost.ui_ms = cost_sum.ui_ms / fps_frames;
+      cost.swap_ms = cost_sum.swap_ms / fps_frames;
+      cost.fps_seconds.push_back(ui_fps);
+      if (cost.fps_seconds.size() > 10) cost.fps_seconds.pop_front();
       cost_sum = {};
       fps_frames = 0;
       fps_mark = now;
@@ -235,6 +247,11 @@ int run_panel(const PanelAppOptions& o) {
       write_state(o.state_file, snap, panel, window, frames, cost);
       last_state = now;
     }
+    if (!last) build_panel();  // the next frame's, while this one is rasterised
+    const auto t_swap = Clock::now();
+    window.present();
+    cost_sum.swap_ms += ms(t_swap, Clock::now());
+    session.face_shown(audio_ns, capture::monotonic_ns());
     if (last) break;
     if (!live) window.pace();
   }

@@ -177,6 +177,10 @@ render::RgbImage PanelWindow::read_back() const {
   return img;
 }
 
+void PanelWindow::flush() {
+  glFlush();
+}
+
 void PanelWindow::present() {
   glfwSwapBuffers(window_);
   for (const auto& [key, scancode, action, mods] : g_deferred_releases)

@@ -1,8 +1,10 @@
 // The panel's window: GLFW + OpenGL 3.3 core + Dear ImGui on the calling
 // (main) thread, paced to 60 frames a second, closed by its close button,
 // Ctrl-C or SIGTERM. A frame: poll(), draw GL and ImGui between new_frame()
-// and render(), then present() and pace(); live, pace_to_news() before
-// render() instead, so that what comes is drawn at once.
+// and render(), flush(), then present() and pace(); live, pace_to_news()
+// before render() instead, so that what comes is drawn at once. Between
+// flush() and present() the next frame's ImGui may be built (poll(),
+// new_frame() and the UI code), while this one is rasterised.
 #pragma once
 
 #include <array>
@@ -35,6 +37,8 @@ class PanelWindow {
   std::array<int, 4> framebuffer_rect(const ui::ScreenRect& r) const;
   // The back buffer as it will be shown (after render()).
   render::RgbImage read_back() const;
+  // Starts rasterising what render() queued, without waiting for it.
+  void flush();
   void present();  // swaps
   // Full screen on the primary monitor, or back to the window as it was.
   void set_fullscreen(bool on);

@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -27,6 +28,7 @@ void BM_Panel_SimulatedRig_Live(benchmark::State& state) {
   const bool present = state.range(1) != 0;
   const auto dir = std::filesystem::temp_directory_path() / "speechface-bench-panel";
   nlohmann::json s;
+  std::vector<double> fps;
   for (auto _ : state) {
     PanelAppOptions o;
     o.live.session_dir = dir;
@@ -40,13 +42,18 @@ void BM_Panel_SimulatedRig_Live(benchmark::State& state) {
     } catch (const std::exception& e) {  // no display, no OpenGL 3.3: what GLFW said
       return state.SkipWithError(e.what());
     }
-    // Per frame: the panel's own frame rate over its last second (the run's
-    // wall time would include starting the devices and the model).
+    // Per frame: the median of the panel's own frame rate, second by second,
+    // leaving out its first two seconds (the run's wall time would include
+    // starting the devices and the model; one second alone varies by a tenth).
     s = nlohmann::json::parse(std::ifstream(o.state_file));
-    const double frame_s = 1.0 / s["ui_fps"].get<double>();
-    state.SetIterationTime(frame_s);
+    fps = s["fps_seconds"].get<std::vector<double>>();
+    if (fps.size() > 4) fps.erase(fps.begin(), fps.begin() + 2);
+    if (fps.empty()) return state.SkipWithError("the panel ran less than a second");
+    std::sort(fps.begin(), fps.end());
+    state.SetIterationTime(1.0 / fps[fps.size() / 2]);
   }
-  state.counters["fps"] = s["ui_fps"].get<double>();
+  state.counters["fps"] = fps[fps.size() / 2];
+  state.counters["fps_worst_second"] = fps.front();
   state.counters["face_ms"] = s["frame_ms"]["face"].get<double>();
   state.counters["ui_ms"] = s["frame_ms"]["ui"].get<double>();
   state.counters["swap_ms"] = s["frame_ms"]["swap"].get<double>();

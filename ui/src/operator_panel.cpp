@@ -23,7 +23,8 @@ OperatorPanel::OperatorPanel() : impl_(std::make_unique<Impl>()) {}
 
 OperatorPanel::~OperatorPanel() {
   for (auto& v : impl_->views) {
-    if (v.texture) glDeleteTextures(1, &v.texture);
+    for (auto& t : v.textures)
+      if (t.id) glDeleteTextures(1, &t.id);
   }
 }
 

@@ -18,30 +18,32 @@ namespace {
 
 void upload(CameraViewState& v, const CameraImage& img) {
   if (!img.pixels || img.version == v.uploaded_version) return;
-  if (!v.texture) {
-    glGenTextures(1, &v.texture);
-    glBindTexture(GL_TEXTURE_2D, v.texture);
+  CameraViewState::Texture& t = v.textures[v.texture && v.texture == v.textures[0].id ? 1 : 0];
+  if (!t.id) {
+    glGenTextures(1, &t.id);
+    glBindTexture(GL_TEXTURE_2D, t.id);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   }
-  glBindTexture(GL_TEXTURE_2D, v.texture);
+  glBindTexture(GL_TEXTURE_2D, t.id);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const bool grey = img.channels == 1;
   const GLenum format = grey ? GL_RED : GL_RGBA;
-  if (v.tex_w != img.width || v.tex_h != img.height || v.tex_channels != img.channels) {
+  if (t.w != img.width || t.h != img.height || t.channels != img.channels) {
     glTexImage2D(GL_TEXTURE_2D, 0, grey ? GL_R8 : GL_RGBA8, img.width, img.height, 0, format,
                  GL_UNSIGNED_BYTE, img.pixels);
     // A grey picture (a quarter of the bytes to upload) shows its one channel as grey.
     const GLint swizzle[4] = {GL_RED, grey ? GL_RED : GL_GREEN, grey ? GL_RED : GL_BLUE,
                               grey ? GL_ONE : GL_ALPHA};
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
-    v.tex_w = img.width;
-    v.tex_h = img.height;
-    v.tex_channels = img.channels;
+    t.w = img.width;
+    t.h = img.height;
+    t.channels = img.channels;
   } else {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, format, GL_UNSIGNED_BYTE,
                     img.pixels);
   }
+  v.texture = t.id;
   v.uploaded_version = img.version;
 }
 

@@ -12,9 +12,15 @@
 namespace speechface::ui::detail {
 
 struct CameraViewState {
-  unsigned texture = 0;
+  // Two textures, written in turn: a picture goes into the one the frame still
+  // being rasterised does not read (writing that one would wait for it).
+  struct Texture {
+    unsigned id = 0;
+    int w = 0, h = 0, channels = 0;
+  };
+  Texture textures[2];
+  unsigned texture = 0;  // the one shown: the newest picture
   uint64_t uploaded_version = UINT64_MAX;
-  int tex_w = 0, tex_h = 0, tex_channels = 0;
   ScreenRect rect;
   float scale = 1;                  // screen pixels per image pixel, zoom included
   float zoom = 1;                   // 1: the whole picture; the wheel zooms in up to 8 times
