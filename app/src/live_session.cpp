@@ -223,11 +223,13 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                          message_ = "a chessboard pair needs a picture from both cameras";
                          return;
                        }
-                       if (slot.index == board_slot) {  // held: the same pictures again
+                       if (slot.index == board_slot) {  // the same pictures again
                          std::lock_guard lock(mutex_);
-                         message_ =
-                             "this pair was captured already: the pictures are held (H); let "
-                             "them go, move the board, then capture again";
+                         message_ = held >= 0 ? "this pair was captured already: the pictures "
+                                                "are held (H); let them go, move the board, "
+                                                "then capture again"
+                                              : "this pair was captured already: move the board "
+                                                "and capture again";
                          return;
                        }
                        board_slot = slot.index;

@@ -192,8 +192,9 @@ int run_panel(const PanelAppOptions& o) {
   build_panel();
   while (!window.should_close()) {
     // Live, the face waits for the next prediction, so that drawing and showing
-    // it is all that comes between the two; otherwise the frame is paced at its
-    // end, so that the next one starts with the newest input.
+    // it is all that comes between the two (the next frame's panel is built
+    // while this one is rasterised); otherwise the frame is paced at its end,
+    // so that the next one starts with the newest input.
     const bool live = session.lips_coming();
     if (live) window.pace_to_news([&](Clock::time_point t) { session.wait_for_new_lips(t); });
     // The face, with the newest lips (read as late as can be), where the panel left room.

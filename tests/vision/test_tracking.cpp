@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <opencv2/imgproc.hpp>
 
 #include "test_paths.h"
 #include "vision/face_reconstruction.h"
@@ -284,6 +285,60 @@ TEST(MarkerSnap, AClickOnPlainSkinStaysNothing) {
   EXPECT_FALSE(snap_to_marker(img, {-100, -100}).has_value());
   // An empty frame has no markers.
   EXPECT_FALSE(snap_to_marker(capture::Image(64, 64, capture::PixelFormat::kMono8), {32, 32}));
+}
+
+// The rig blurs only the part of a frame where something is drawn (the rest is
+// flat background). Its frames match blurring the whole sharp frame: a
+// feature drawn outside that part would stay sharp, many grey levels off at
+// its edges. The sharp frame is 8-bit, so the two differ by a grey level at most.
+TEST(VirtualRig, BlurringWhereDrawnMatchesBlurringTheWholeFrame) {
+  VirtualRigOptions sharp_o;
+  sharp_o.noise_sd = 0;
+  sharp_o.lighting_change = 0;
+  sharp_o.blur_sigma_px = 0;
+  VirtualRigOptions blurred_o = sharp_o;
+  blurred_o.blur_sigma_px = 0.6;
+  const VirtualRig sharp(markers(), sharp_o), blurred(markers(), blurred_o);
+  for (int k = 0; k < 4; ++k) {
+    RigState s;
+    s.t_s = k * 0.7;
+    s.lips_mm = {2, 10, 4, 6};                            // the mouth open
+    s.head_motion.t = {k * 40.0 - 60, k * 15.0 - 20, 0};  // towards either side of the frame
+    s.occluders.push_back({{20, 70, 30}, 10});
+    if (k % 2 == 1) s.chessboard = waved_chessboard(s.t_s);
+    for (int c = 0; c < 2; ++c) {
+      const capture::Image a = sharp.render(c, s, 0), b = blurred.render(c, s, 0);
+      cv::Mat af;
+      cv::Mat(a.height, a.width, CV_8UC3, const_cast<uint8_t*>(a.pixels.data()))
+          .convertTo(af, CV_32FC3);
+      cv::GaussianBlur(af, af, cv::Size(0, 0), blurred_o.blur_sigma_px);
+      cv::Mat ref;
+      af.convertTo(ref, CV_8UC3);
+      cv::Mat diff;
+      cv::absdiff(ref, cv::Mat(b.height, b.width, CV_8UC3, const_cast<uint8_t*>(b.pixels.data())),
+                  diff);
+      double worst = 0;
+      cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
+      EXPECT_LE(worst, 1.0) << "frame " << k << ", camera " << c;
+      // The blur did something: the sharp frame is not the blurred one.
+      cv::absdiff(ref, cv::Mat(a.height, a.width, CV_8UC3, const_cast<uint8_t*>(a.pixels.data())),
+                  diff);
+      cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
+      EXPECT_GT(worst, 10.0);
+    }
+  }
+}
+
+TEST(VirtualRig, ImplausibleOptionsAreRefused) {
+  VirtualRigOptions o;
+  o.lighting_change = 1.0;  // the light would go out
+  EXPECT_THROW(VirtualRig(markers(), o), std::invalid_argument);
+  o = {};
+  o.noise_sd = -1;
+  EXPECT_THROW(VirtualRig(markers(), o), std::invalid_argument);
+  o = {};
+  o.width = 10;
+  EXPECT_THROW(VirtualRig(markers(), o), std::invalid_argument);
 }
 
 }  // namespace

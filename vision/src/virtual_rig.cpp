@@ -18,6 +18,10 @@ void VirtualRigOptions::check() const {
   if (width < 64 || height < 64 || focal_px <= 0 || distance_mm <= 100 || baseline_mm <= 0) {
     throw std::invalid_argument("virtual rig: implausible image size or geometry");
   }
+  if (lighting_change < 0 || lighting_change >= 1 || noise_sd < 0 || blur_sigma_px < 0) {
+    throw std::invalid_argument(
+        "virtual rig: lighting change must be in [0, 1), noise and blur not negative");
+  }
 }
 
 namespace {
