@@ -49,6 +49,25 @@ double moved(const ui::PanelSnapshot& a, const ui::PanelSnapshot& b) {
   return most;
 }
 
+// Holds the pictures (H); the snapshot once they are held.
+ui::PanelSnapshot hold_pictures(app::LiveSession& session) {
+  session.handle(ui::HoldPictures{true});
+  return wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+}
+
+// Lets the pictures go; the snapshot once both views have moved on from `held`.
+ui::PanelSnapshot let_go(app::LiveSession& session, const ui::PanelSnapshot& held) {
+  session.handle(ui::HoldPictures{false});
+  return wait_for(
+      session,
+      [&](const ui::PanelSnapshot& s) {
+        return !s.pictures_held && s.views[0].version > held.views[0].version + 2 &&
+               s.views[1].version > held.views[1].version + 2;
+      },
+      5s);
+}
+
 void place_all_on(app::LiveSession& session, const ui::PanelSnapshot& held) {
   for (int c = 0; c < 2; ++c)
     for (int m = 0; m < 27; ++m) {
@@ -61,9 +80,7 @@ TEST(LiveMarkers, ClickedOnHeldPicturesTheyAreTrackedThroughTheVideoMissed) {
   app::LiveSession session(quiet_simulated_rig("live-hold"));
   ui::PanelSnapshot snap = wait_for(session, both_pictures, 60s);
   ASSERT_TRUE(both_pictures(snap)) << "no pictures from the simulated rig";
-  session.handle(ui::HoldPictures{true});
-  const ui::PanelSnapshot held = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  const ui::PanelSnapshot held = hold_pictures(session);
   ASSERT_TRUE(held.pictures_held);
   EXPECT_TRUE(held.hold_pictures);
   // Held, the pictures stay as they are while the speaker goes on.
@@ -83,14 +100,7 @@ TEST(LiveMarkers, ClickedOnHeldPicturesTheyAreTrackedThroughTheVideoMissed) {
   session.snapshot(snap);
   EXPECT_NE(snap.message.find("let them go (H) first"), std::string::npos) << snap.message;
   std::this_thread::sleep_for(700ms);  // a second held in all, as a hand clicking takes longer
-  session.handle(ui::HoldPictures{false});
-  snap = wait_for(
-      session,
-      [&](const ui::PanelSnapshot& s) {
-        return !s.pictures_held && s.views[0].version > held.views[0].version + 2 &&
-               s.views[1].version > held.views[1].version + 2;
-      },
-      5s);
+  snap = let_go(session, held);
   ASSERT_FALSE(snap.pictures_held);
   // The face moved 8-14 px while held, so a marker left where it was clicked
   // would be that far off. The tracker's own error on the moving lips is up to
@@ -104,9 +114,7 @@ TEST(LiveMarkers, ClickedOnHeldPicturesTheyAreTrackedThroughTheVideoMissed) {
   EXPECT_EQ(snap.message.find("held longer"), std::string::npos) << snap.message;
 
   // Held for longer than the ring keeps: the tracker jumps, and says so.
-  session.handle(ui::HoldPictures{true});
-  snap = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  snap = hold_pictures(session);
   ASSERT_TRUE(snap.pictures_held);
   snap = wait_for(
       session, [](const ui::PanelSnapshot& s) { return s.held_s > s.video_kept_s + 0.3; }, 10s);
@@ -132,9 +140,7 @@ TEST(LiveMarkers, ARestlessHeadThatMovedBeyondTheSearchWhileHeldIsFollowed) {
   app::LiveSession session(o);
   ui::PanelSnapshot snap = wait_for(session, both_pictures, 60s);
   ASSERT_TRUE(both_pictures(snap)) << "no pictures from the simulated rig";
-  session.handle(ui::HoldPictures{true});
-  const ui::PanelSnapshot held = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  const ui::PanelSnapshot held = hold_pictures(session);
   ASSERT_TRUE(held.pictures_held);
   place_all_on(session, held);
   snap = wait_for(
@@ -142,14 +148,7 @@ TEST(LiveMarkers, ARestlessHeadThatMovedBeyondTheSearchWhileHeldIsFollowed) {
   ASSERT_TRUE(snap.markers_ready);
   snap = wait_for(
       session, [](const ui::PanelSnapshot& s) { return s.held_s > 1.5; }, 5s);
-  session.handle(ui::HoldPictures{false});
-  snap = wait_for(
-      session,
-      [&](const ui::PanelSnapshot& s) {
-        return !s.pictures_held && s.views[0].version > held.views[0].version + 2 &&
-               s.views[1].version > held.views[1].version + 2;
-      },
-      5s);
+  snap = let_go(session, held);
   ASSERT_FALSE(snap.pictures_held);
   const int search = vision::TrackerOptions{}.search_radius_px;
   EXPECT_GT(moved(held, snap), 2.0 * search) << "the head did not move beyond the search window";
