@@ -258,10 +258,20 @@ void CaptureSession::recorder_loop(int64_t first_slot) {
     }
     return gaps;
   };
+  // A device that ended during the take makes it incomplete (stop_recording).
+  const auto write_gaps = [&](const std::vector<capture::Gap>& gaps) {
+    if (gaps.empty()) return;
+    take_->write_gaps(gaps);
+    for (const capture::Gap& g : gaps) {
+      if (g.kind != capture::GapKind::kDeviceEnded) continue;
+      std::lock_guard lock(status_mutex_);
+      if (device_ended_.empty()) device_ended_ = g.reason;
+    }
+  };
   try {
     while (reader.next < record_until_.load()) {
       if (!running_ && reader.next >= ring_->written()) break;
-      if (const auto gaps = take_gaps(); !gaps.empty()) take_->write_gaps(gaps);
+      write_gaps(take_gaps());
       if (ring_->read(reader, slot)) {
         take_->write(slot, reader.dropped - dropped_seen);
         dropped_seen = reader.dropped;
@@ -270,7 +280,7 @@ void CaptureSession::recorder_loop(int64_t first_slot) {
       }
       std::this_thread::sleep_for(2ms);
     }
-    if (const auto gaps = take_gaps(); !gaps.empty()) take_->write_gaps(gaps);
+    write_gaps(take_gaps());
   } catch (const std::exception& e) {
     // A write error (a full disk): stop this take cleanly; what is written stays valid.
     std::lock_guard lock(status_mutex_);
@@ -303,12 +313,27 @@ int64_t CaptureSession::start_recording(const std::filesystem::path& dir, captur
                                         int64_t max_slots) {
   if (!running_) throw std::logic_error("start the session before recording");
   if (recording_) throw std::logic_error("already recording");
+  // A take needs every device: one that has stopped would leave it without
+  // that camera's frames or without sound from its first slot.
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    if (camera_state_[c]->running) continue;
+    std::lock_guard lock(camera_state_[c]->error_mutex);
+    throw std::runtime_error("not recording: camera " + descriptions_[c].id + " has stopped (" +
+                             camera_state_[c]->error +
+                             "); start the devices again (Devices tab), then record");
+  }
+  if (microphone_ && !mic_state_.running) {
+    std::lock_guard lock(mic_state_.error_mutex);
+    throw std::runtime_error("not recording: the microphone has stopped (" + mic_state_.error +
+                             "); start the devices again (Devices tab), then record");
+  }
   info.cameras = descriptions_;
   info.microphone = microphone_description();
   take_ = std::make_unique<capture::TakeRecorder>(dir, info);
   {
     std::lock_guard lock(status_mutex_);
     recording_error_.clear();
+    device_ended_.clear();
     recording_dir_ = dir.string();
   }
   {
@@ -332,7 +357,9 @@ std::string CaptureSession::stop_recording() {
   std::string status;
   {
     std::lock_guard lock(status_mutex_);
-    status = recording_error_.empty() ? "complete" : "stopped: " + recording_error_;
+    status = !recording_error_.empty() ? "stopped: " + recording_error_
+             : !device_ended_.empty()  ? "incomplete: " + device_ended_
+                                       : "complete";
     recording_dir_.clear();
   }
   try {

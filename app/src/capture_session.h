@@ -82,11 +82,14 @@ class CaptureSession {
 
   // Records from the next slot on into a new take directory, at most
   // `max_slots` slots when given (the take then ends by itself); returns the
-  // first slot's index.
+  // first slot's index. Throws, saying what to do, when a device has stopped.
   int64_t start_recording(const std::filesystem::path& dir, capture::TakeInfo info,
                           int64_t max_slots = -1);
   // Stops and finishes the take with everything captured so far (or up to its
-  // slot limit); returns the take's final status line.
+  // slot limit); returns the take's final status line: "complete";
+  // "incomplete: <device>: <why>" when a device ended during it (the take is
+  // kept, with where it ended, but is not one of the script's recorded takes
+  // and is not tracked or trained on); "stopped: <why>" when writing failed.
   std::string stop_recording();
 
  private:
@@ -129,9 +132,10 @@ class CaptureSession {
   std::thread recorder_;
   std::atomic<bool> recording_{false};
   std::unique_ptr<capture::TakeRecorder> take_;  // the recorder thread's while it runs
-  mutable std::mutex status_mutex_;              // guards the two strings below
+  mutable std::mutex status_mutex_;              // guards the three strings below
   std::string recording_error_;
   std::string recording_dir_;
+  std::string device_ended_;  // the first device that ended during the take, and why
   std::atomic<int64_t> recorded_slots_{0};
 
   // fps estimate per camera

@@ -139,6 +139,8 @@ void run_record(const RecordArgs& a) {
   std::printf("take %s: %s\n", a.out.c_str(), status.c_str());
   print_take_summary(stdout, capture::TakeReader(a.out).summarize());
   if (!stop_reason.empty()) throw std::runtime_error("the take stopped early: " + stop_reason);
+  if (status.rfind("incomplete", 0) == 0)
+    throw std::runtime_error("the take is " + status + "; check the device and record it again");
 }
 
 }  // namespace

@@ -152,7 +152,8 @@ class UnpluggableMicrophone : public capture::Microphone {
 };
 
 // A microphone that stops mid-take is reported with its reason, the take
-// lists where it ended, and the cameras go on filling the ring and the take.
+// lists where it ended and is marked incomplete, the cameras go on filling the
+// ring and the take, and no new take starts until the devices do again.
 TEST(Pipeline, AMicrophoneThatStopsMidTakeIsReportedAndTheCamerasGoOn) {
   const auto root = test::fresh_temp_dir("pipeline-mic-ends");
   app::SimulationOptions sim;
@@ -172,15 +173,30 @@ TEST(Pipeline, AMicrophoneThatStopsMidTakeIsReportedAndTheCamerasGoOn) {
   mic.unplug();  // a second into the take
   while (session.status().recorded_slots < 180)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(session.stop_recording(), "complete");
+  // The take is kept, but is not complete: it is not one of the script's
+  // recorded takes, and is neither tracked nor trained on.
+  const std::string status = "incomplete: microphone: No such device (unplugged)";
+  EXPECT_EQ(session.stop_recording(), status);
   const app::SessionStatus st = session.status();
   EXPECT_FALSE(st.microphone.running);
   EXPECT_NE(st.microphone.error.find("No such device (unplugged)"), std::string::npos)
       << st.microphone.error;
   for (const auto& c : st.cameras) EXPECT_TRUE(c.running) << c.error;
+  // Another take is refused until the devices are started again.
+  try {
+    session.start_recording(root / "take2", info, 60);
+    ADD_FAILURE() << "recorded without a microphone";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the microphone has stopped (No such device (unplugged)); "
+                                         "start the devices again"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(root / "take2"));
   session.stop();
 
   capture::TakeReader take(root / "take");
+  EXPECT_EQ(take.info().status, status);
   const capture::TakeSummary s = take.summarize();
   EXPECT_EQ(s.slots, 180);
   EXPECT_GE(s.pairs, 175) << "the cameras did not go on";

@@ -106,8 +106,10 @@ struct Recorded {
   int64_t first_slot = 0;
 };
 
+// Records a take; its final status must start with `status`.
 Recorded record(app::Devices devices, const std::filesystem::path& dir, int slots,
-                const std::function<void(int64_t)>& during = {}) {
+                const std::function<void(int64_t)>& during = {},
+                const std::string& status = "complete") {
   app::CaptureSession session(std::move(devices.cameras), std::move(devices.microphone));
   session.start();
   EXPECT_TRUE(session.wait_until_streaming(30, 10.0));
@@ -118,9 +120,9 @@ Recorded record(app::Devices devices, const std::filesystem::path& dir, int slot
     std::this_thread::sleep_for(20ms);
     if (during) during(session.status().slots - r.first_slot);
   }
-  const std::string status = session.stop_recording();
+  const std::string got = session.stop_recording();
   session.stop();
-  EXPECT_EQ(status, "complete");
+  EXPECT_EQ(got.rfind(status, 0), 0u) << got;
   return r;
 }
 
@@ -330,14 +332,17 @@ TEST(GigE, ACameraKilledMidTakeEndsItsStreamWhileTheRestContinues) {
   sim.pace_microphone = true;
   const auto dir = test::fresh_temp_dir("gige-kill") / "take";
   bool killed = false;
-  record(app::open_devices({"aravis:127.0.0.14", "aravis:127.0.0.15"}, "alsa:sftest",
-                           gige_settings(), sim),
-         dir, 360, [&](int64_t slots) {
-           if (!killed && slots >= 90) {
-             cam_b->kill(SIGKILL);  // the second camera's process dies 1.5 s in
-             killed = true;
-           }
-         });
+  record(
+      app::open_devices({"aravis:127.0.0.14", "aravis:127.0.0.15"}, "alsa:sftest", gige_settings(),
+                        sim),
+      dir, 360,
+      [&](int64_t slots) {
+        if (!killed && slots >= 90) {
+          cam_b->kill(SIGKILL);  // the second camera's process dies 1.5 s in
+          killed = true;
+        }
+      },
+      "incomplete: aravis:127.0.0.15");  // kept, with where it ended, but not complete
   capture::TakeReader take(dir);
   const capture::TakeSummary s = take.summarize();
   bool ended = false;
