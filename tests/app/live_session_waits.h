@@ -24,6 +24,13 @@ ui::PanelSnapshot wait_for(app::LiveSession& s, F done, std::chrono::seconds tim
   return snap;
 }
 
+// Holds the pictures (H); the snapshot once they are held.
+inline ui::PanelSnapshot hold_pictures(app::LiveSession& s) {
+  s.handle(ui::HoldPictures{true});
+  return wait_for(
+      s, [](const ui::PanelSnapshot& snap) { return snap.pictures_held; }, std::chrono::seconds(5));
+}
+
 // A live session on the simulated rig, markers unplaced and lip-sync off.
 inline app::LiveOptions quiet_simulated_rig(const std::string& name) {
   app::LiveOptions o;

@@ -53,9 +53,7 @@ TEST(LiveCalibration, TheSimulatedOperatorsBoardCalibratesTheRig) {
 
   // With the pictures held (H), their pair is captured once; again, it would
   // only count the same view twice, and the operator is told what to do.
-  session.handle(ui::HoldPictures{true});
-  snap = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
+  snap = test::hold_pictures(session);
   ASSERT_TRUE(snap.pictures_held);
   session.handle(ui::CaptureChessboardPair{snap.board_cols, snap.board_rows});
   std::this_thread::sleep_for(300ms);  // the pair's job starts

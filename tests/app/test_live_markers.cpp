@@ -16,6 +16,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
+using test::hold_pictures;
 using test::quiet_simulated_rig;
 using test::wait_for;
 
@@ -47,13 +48,6 @@ double moved(const ui::PanelSnapshot& a, const ui::PanelSnapshot& b) {
       most = std::max<double>(most, std::hypot(a.views[c].truth[m].x - b.views[c].truth[m].x,
                                                a.views[c].truth[m].y - b.views[c].truth[m].y));
   return most;
-}
-
-// Holds the pictures (H); the snapshot once they are held.
-ui::PanelSnapshot hold_pictures(app::LiveSession& session) {
-  session.handle(ui::HoldPictures{true});
-  return wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.pictures_held; }, 5s);
 }
 
 // Lets the pictures go; the snapshot once both views have moved on from `held`.

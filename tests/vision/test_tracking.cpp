@@ -308,23 +308,16 @@ TEST(VirtualRig, BlurringWhereDrawnMatchesBlurringTheWholeFrame) {
     if (k % 2 == 1) s.chessboard = waved_chessboard(s.t_s);
     for (int c = 0; c < 2; ++c) {
       const capture::Image a = sharp.render(c, s, 0), b = blurred.render(c, s, 0);
-      cv::Mat af;
-      cv::Mat(a.height, a.width, CV_8UC3, const_cast<uint8_t*>(a.pixels.data()))
-          .convertTo(af, CV_32FC3);
+      const auto mat = [](const capture::Image& i) {
+        return cv::Mat(i.height, i.width, CV_8UC3, const_cast<uint8_t*>(i.pixels.data()));
+      };
+      cv::Mat af, ref;
+      mat(a).convertTo(af, CV_32FC3);
       cv::GaussianBlur(af, af, cv::Size(0, 0), blurred_o.blur_sigma_px);
-      cv::Mat ref;
       af.convertTo(ref, CV_8UC3);
-      cv::Mat diff;
-      cv::absdiff(ref, cv::Mat(b.height, b.width, CV_8UC3, const_cast<uint8_t*>(b.pixels.data())),
-                  diff);
-      double worst = 0;
-      cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
-      EXPECT_LE(worst, 1.0) << "frame " << k << ", camera " << c;
+      EXPECT_LE(cv::norm(ref, mat(b), cv::NORM_INF), 1.0) << "frame " << k << ", camera " << c;
       // The blur did something: the sharp frame is not the blurred one.
-      cv::absdiff(ref, cv::Mat(a.height, a.width, CV_8UC3, const_cast<uint8_t*>(a.pixels.data())),
-                  diff);
-      cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
-      EXPECT_GT(worst, 10.0);
+      EXPECT_GT(cv::norm(ref, mat(a), cv::NORM_INF), 10.0);
     }
   }
 }
