@@ -24,16 +24,15 @@ namespace {
 // on its own threads, while the next frame's panel is built) and showing it.
 struct FrameCost {
   double poll_ms = 0, face_ms = 0, ui_ms = 0, swap_ms = 0;
-  std::deque<double> fps_seconds;  // the frame rate of each of the last ten seconds
 };
 
 void write_state(const std::string& path, const ui::PanelSnapshot& s,
                  const ui::OperatorPanel& panel, const PanelWindow& window, int64_t frames,
-                 const FrameCost& cost) {
+                 const FrameCost& cost, const std::deque<double>& fps_seconds) {
   nlohmann::json j;
   j["frames"] = frames;
   j["ui_fps"] = s.ui_fps;
-  j["fps_seconds"] = cost.fps_seconds;
+  j["fps_seconds"] = fps_seconds;
   j["frame_ms"] = {
       {"poll", cost.poll_ms}, {"face", cost.face_ms}, {"ui", cost.ui_ms}, {"swap", cost.swap_ms}};
   j["simulated"] = s.simulated;
@@ -166,6 +165,7 @@ int run_panel(const PanelAppOptions& o) {
   int fps_frames = 0;
   double ui_fps = 0;
   FrameCost cost, cost_sum;
+  std::deque<double> fps_seconds;  // the frame rate of each of the last ten seconds
   const auto ms = [](auto a, auto b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
@@ -234,18 +234,16 @@ int run_panel(const PanelAppOptions& o) {
     const auto now = Clock::now();
     if (now - fps_mark >= std::chrono::seconds(1)) {
       ui_fps = fps_frames / std::chrono::duration<double>(now - fps_mark).count();
-      cost.poll_ms = cost_sum.poll_ms / fps_frames;
-      cost.face_ms = cost_sum.face_ms / fps_frames;
-      cost.ui_ms = cost_sum.ui_ms / fps_frames;
-      cost.swap_ms = cost_sum.swap_ms / fps_frames;
-      cost.fps_seconds.push_back(ui_fps);
-      if (cost.fps_seconds.size() > 10) cost.fps_seconds.pop_front();
+      cost = {cost_sum.poll_ms / fps_frames, cost_sum.face_ms / fps_frames,
+              cost_sum.ui_ms / fps_frames, cost_sum.swap_ms / fps_frames};
+      fps_seconds.push_back(ui_fps);
+      if (fps_seconds.size() > 10) fps_seconds.pop_front();
       cost_sum = {};
       fps_frames = 0;
       fps_mark = now;
     }
     if (!o.state_file.empty() && (now - last_state > std::chrono::milliseconds(100) || last)) {
-      write_state(o.state_file, snap, panel, window, frames, cost);
+      write_state(o.state_file, snap, panel, window, frames, cost, fps_seconds);
       last_state = now;
     }
     if (!last) build_panel();  // the next frame's, while this one is rasterised
