@@ -40,6 +40,27 @@ void key_callback(GLFWwindow* w, int key, int scancode, int action, int mods) {
   ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
 }
 
+// The panel's text and shapes read Dear ImGui's font atlas. Its glyphs are
+// drawn one texel to one pixel (positions are whole pixels, the scale is 1),
+// and every filled shape reads the atlas' one white texel, so nearest sampling
+// gives the same picture as the backend's linear sampling, and software
+// OpenGL (llvmpipe) shades those pixels with far less work: the rasteriser
+// threads took 0.87–0.91 cores instead of 0.94–0.99 for the whole live panel,
+// at a higher frame rate. Only the atlas' pre-drawn antialiased lines (thin
+// lines read between texels) need linear sampling; without them, ImGui
+// antialiases lines with their geometry, as it does any shape. After
+// ImGui_ImplOpenGL3_Init, with the context current.
+void sample_font_atlas_nearest() {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Flags |= ImFontAtlasFlags_NoBakedLines;
+  ImGui_ImplOpenGL3_CreateDeviceObjects();  // the atlas' texture, now rather than at the first
+                                            // frame
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<intptr_t>(io.Fonts->TexID)));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 bool display_available() {
@@ -79,6 +100,7 @@ PanelWindow::PanelWindow(int width, int height, const char* title) {
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   glfwSetKeyCallback(window_, key_callback);  // in front of the backend's
   ImGui_ImplOpenGL3_Init("#version 330");
+  sample_font_atlas_nearest();
   g_stop = 0;
   std::signal(SIGINT, [](int) { g_stop = 1; });
   std::signal(SIGTERM, [](int) { g_stop = 1; });

@@ -17,10 +17,12 @@ void draw_recording(const PanelSnapshot& s, std::vector<PanelCommand>& out) {
     out.push_back(SetSpeaker{speaker});
   }
   ImGui::Separator();
-  // The prompt, large, for the speaker.
+  // The prompt, large, for the speaker: twice the size, so that each of the
+  // font's pixels is a square of four and every stroke is as wide as the next
+  // (the app's window samples the font atlas nearest, not blurring it).
   ImGui::TextDisabled("Say:");
   ImGui::PushTextWrapPos(0);
-  ImGui::SetWindowFontScale(1.8f);
+  ImGui::SetWindowFontScale(2.0f);
   ImGui::TextColored({1, 1, 0.7f, 1}, "%s", s.prompt.c_str());
   ImGui::SetWindowFontScale(1.0f);
   ImGui::PopTextWrapPos();
