@@ -42,6 +42,7 @@ add_library(speechface_app STATIC
   src/panel_window.cpp
   src/playback_delay.cpp
   src/thread_name.cpp
+  src/background_thread.cpp
   src/cmd_train.cpp
   src/evaluation_report.cpp
   src/model_options.cpp

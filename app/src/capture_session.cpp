@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "background_thread.h"
 #include "thread_name.h"
 
 namespace speechface::app {
@@ -91,6 +92,8 @@ void CaptureSession::stop() {
 
 void CaptureSession::camera_loop(size_t c) {
   name_this_thread("sf-camera-" + std::to_string(c));
+  if (c < options_.camera_in_background.size() && options_.camera_in_background[c])
+    run_this_thread_in_background();
   capture::Camera& cam = *cameras_[c];
   DeviceState& state = *camera_state_[c];
   capture::Frame scratch;

@@ -28,6 +28,10 @@ namespace speechface::app {
 struct SessionOptions {
   double ring_seconds = 2.0;  // AV ring capacity: a consumer may lag this much
   size_t camera_queue = 24;   // frames between a camera thread and the sync thread (0.4 s)
+  // Per camera: whether its thread runs in the background (background_thread.h).
+  // For cameras whose grab() draws the frame (the simulated rig's), not for
+  // those that wait on a device, whose lateness loses frames.
+  std::vector<bool> camera_in_background;
 };
 
 struct DeviceStatus {

@@ -37,6 +37,9 @@ struct SimulationOptions {
 struct Devices {
   std::vector<std::unique_ptr<capture::Camera>> cameras;
   std::unique_ptr<capture::Microphone> microphone;
+  // Per camera: whether it is the simulated rig's, which draws each frame on
+  // the CPU rather than waiting on a device (SessionOptions::camera_in_background).
+  std::vector<bool> simulated_cameras;
   // Set when virtual devices are in use.
   std::shared_ptr<const audio::SpeakerTimeline> speaker;
   std::shared_ptr<const vision::VirtualRig> rig;

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "assets.h"
+#include "background_thread.h"
 #include "capture/alsa_playback.h"
 #include "capture/sentence_script.h"
 #include "model_building.h"
@@ -112,6 +113,9 @@ void LiveSession::post_job(const std::string& name, std::function<void()> job) {
 
 void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
   name_this_thread("sf-vision");
+  // The live tracker yields to the panel's frame on a loaded machine: it
+  // reads the ring, which keeps two seconds for it to catch up.
+  run_this_thread_in_background();
   capture::AvSlot slot = capture->slot_prototype();
   std::vector<uint8_t> copied[2];  // the next pictures, before they go to pictures_
   int channels[2] = {1, 1};

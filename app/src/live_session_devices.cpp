@@ -58,8 +58,10 @@ void LiveSession::open_capture(const ui::UseDevices& want) {
   capture::CameraSettings settings;
   settings.fps = want.frame_rate;
   Devices devices = open_devices(want.cameras, want.microphone, settings, sim);
-  auto session =
-      std::make_shared<CaptureSession>(std::move(devices.cameras), std::move(devices.microphone));
+  SessionOptions capture_options;
+  capture_options.camera_in_background = devices.simulated_cameras;
+  auto session = std::make_shared<CaptureSession>(std::move(devices.cameras),
+                                                  std::move(devices.microphone), capture_options);
   session->start();  // throws naming the device that failed
   {
     std::lock_guard lock(mutex_);

@@ -7,10 +7,16 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "background_thread.h"
 #include "child_process.h"
 #include "live_session_waits.h"
 #include "vision/virtual_camera.h"
@@ -81,6 +87,62 @@ TEST(LiveDevices, TheSessionsThreadsAreNamed) {
   for (const char* n : {"sf-camera-0", "sf-camera-1", "sf-microphone", "sf-av-sync", "sf-vision",
                         "sf-lip-sync", "sf-playback", "sf-jobs", "sf-devices"})
     EXPECT_TRUE(names.count(n)) << n;
+}
+
+// The nice value of each of this process's threads, by name (one name may
+// belong to several threads: OpenCV's workers are named after the thread that
+// started them).
+std::map<std::string, std::set<int>> thread_nice_values() {
+  std::map<std::string, std::set<int>> nice;
+  for (const auto& t : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::string name, stat;
+    std::getline(std::ifstream(t.path() / "comm"), name);
+    std::getline(std::ifstream(t.path() / "stat"), stat);
+    // After "pid (comm) ", nice is the 17th field (proc(5): field 19).
+    std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+    std::string field;
+    for (int i = 0; i < 17 && fields >> field; ++i) {
+    }
+    nice[name].insert(std::stoi(field));
+  }
+  return nice;
+}
+
+int this_threads_nice() {
+  return getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+}
+
+// On a loaded machine the panel's frame and the audio come first: the live
+// tracker and the simulated rig's cameras, which draw each frame, run five
+// nice steps below the rest. The threads that start capture and recording
+// threads (the job queues) are not lowered, or what they start would be too.
+TEST(LiveDevices, TheTrackerAndTheSimulatedCamerasYieldToThePanelAndTheAudio) {
+  const int base = this_threads_nice();
+  app::LiveSession session(quiet_simulated_rig("live-priorities"));
+  const ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return streaming_at(s, 60); }, 30s);
+  ASSERT_TRUE(streaming_at(snap, 60));
+  const auto nice = thread_nice_values();
+  const int lowered = std::min(base + app::kBackgroundNice, 19);
+  for (const char* n : {"sf-vision", "sf-camera-0", "sf-camera-1"})
+    EXPECT_EQ(nice.at(n), std::set<int>{lowered}) << n;
+  for (const char* n :
+       {"sf-microphone", "sf-av-sync", "sf-lip-sync", "sf-playback", "sf-jobs", "sf-devices"})
+    EXPECT_EQ(nice.at(n), std::set<int>{base}) << n;
+  EXPECT_EQ(this_threads_nice(), base) << "the thread that made the session was lowered";
+}
+
+// A thread already low goes no lower than the kernel's lowest priority.
+TEST(LiveDevices, ABackgroundThreadStopsAtTheLowestPriority) {
+  int before = 0, after = 0;
+  std::thread([&] {
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 17);
+    before = this_threads_nice();
+    app::run_this_thread_in_background();
+    after = this_threads_nice();
+  }).join();
+  if (before != 17) GTEST_SKIP() << "this machine refused nice 17 to a thread";
+  EXPECT_EQ(after, 19);
 }
 
 // Starting the devices loses no frame: nothing is due before the capture
@@ -201,6 +263,11 @@ TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
   EXPECT_NE(snap.calibration_summary.find("not calibrated"), std::string::npos)
       << snap.calibration_summary;
   EXPECT_FALSE(snap.markers_ready) << "new cameras: the operator places the markers";
+  // GigE cameras wait on the network, and a late read loses frames: their
+  // threads keep the application's priority (only the simulated rig's yield).
+  const auto nice = thread_nice_values();
+  for (const char* n : {"sf-camera-0", "sf-camera-1"})
+    EXPECT_TRUE(nice.at(n).count(this_threads_nice())) << n << " was lowered";
 
   cam_b->kill(SIGKILL);
   snap = wait_for(
