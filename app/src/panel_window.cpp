@@ -53,8 +53,8 @@ void key_callback(GLFWwindow* w, int key, int scancode, int action, int mods) {
 void sample_font_atlas_nearest() {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Flags |= ImFontAtlasFlags_NoBakedLines;
-  ImGui_ImplOpenGL3_CreateDeviceObjects();  // the atlas' texture, now rather than at the first
-                                            // frame
+  // The atlas' texture, made now rather than at the first frame.
+  ImGui_ImplOpenGL3_CreateDeviceObjects();
   glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<intptr_t>(io.Fonts->TexID)));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
