@@ -7,11 +7,13 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -98,12 +100,11 @@ std::map<std::string, std::set<int>> thread_nice_values() {
     std::string name, stat;
     std::getline(std::ifstream(t.path() / "comm"), name);
     std::getline(std::ifstream(t.path() / "stat"), stat);
-    // After "pid (comm) ", nice is the 17th field (proc(5): field 19).
-    std::istringstream fields(stat.substr(stat.rfind(')') + 2));
-    std::string field;
-    for (int i = 0; i < 17 && fields >> field; ++i) {
-    }
-    nice[name].insert(std::stoi(field));
+    // The fields after "pid (comm) ", from the state (proc(5): field 3) on;
+    // nice is field 19.
+    std::istringstream after_name(stat.substr(stat.rfind(')') + 2));
+    const std::vector<std::string> fields{std::istream_iterator<std::string>(after_name), {}};
+    nice[name].insert(std::stoi(fields.at(19 - 3)));
   }
   return nice;
 }
