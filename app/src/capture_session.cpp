@@ -165,9 +165,8 @@ void CaptureSession::sync_loop() {
     if (!mic_ended && microphone_ && !mic_state_.running && audio_queue_->size() == 0) {
       mic_ended = true;
       assembler.microphone_ended();
-      std::lock_guard lock(mic_state_.error_mutex);
       gaps.push_back({capture::GapKind::kDeviceEnded, -1, capture::monotonic_ns(),
-                      capture::monotonic_ns(), 0, "microphone: " + mic_state_.error});
+                      capture::monotonic_ns(), 0, "microphone: " + mic_state_.error_now()});
     }
     const capture::Frame* front[2] = {nullptr, nullptr};
     for (size_t c = 0; c < cameras_.size(); ++c) {
@@ -182,10 +181,9 @@ void CaptureSession::sync_loop() {
       if (!front[c] && !ended[c] && !camera_state_[c]->running) {
         ended[c] = true;
         assembler.camera_ended(static_cast<int>(c));
-        std::lock_guard lock(camera_state_[c]->error_mutex);
         gaps.push_back({capture::GapKind::kDeviceEnded, static_cast<int>(c),
                         capture::monotonic_ns(), capture::monotonic_ns(), 0,
-                        descriptions_[c].id + ": " + camera_state_[c]->error});
+                        descriptions_[c].id + ": " + camera_state_[c]->error_now()});
       }
     }
     if (!open) open = &ring_->begin_write();
@@ -318,18 +316,14 @@ int64_t CaptureSession::start_recording(const std::filesystem::path& dir, captur
   if (recording_) throw std::logic_error("already recording");
   // A take needs every device: one that has stopped would leave it without
   // that camera's frames or without sound from its first slot.
-  for (size_t c = 0; c < cameras_.size(); ++c) {
-    if (camera_state_[c]->running) continue;
-    std::lock_guard lock(camera_state_[c]->error_mutex);
-    throw std::runtime_error("not recording: camera " + descriptions_[c].id + " has stopped (" +
-                             camera_state_[c]->error +
+  const auto refuse_if_stopped = [](const DeviceState& d, const std::string& device) {
+    if (d.running) return;
+    throw std::runtime_error("not recording: " + device + " has stopped (" + d.error_now() +
                              "); start the devices again (Devices tab), then record");
-  }
-  if (microphone_ && !mic_state_.running) {
-    std::lock_guard lock(mic_state_.error_mutex);
-    throw std::runtime_error("not recording: the microphone has stopped (" + mic_state_.error +
-                             "); start the devices again (Devices tab), then record");
-  }
+  };
+  for (size_t c = 0; c < cameras_.size(); ++c)
+    refuse_if_stopped(*camera_state_[c], "camera " + descriptions_[c].id);
+  if (microphone_) refuse_if_stopped(mic_state_, "the microphone");
   info.cameras = descriptions_;
   info.microphone = microphone_description();
   take_ = std::make_unique<capture::TakeRecorder>(dir, info);
@@ -415,10 +409,7 @@ SessionStatus CaptureSession::status() const {
     DeviceStatus d;
     d.id = c < descriptions_.size() ? descriptions_[c].id : "";
     d.running = camera_state_[c]->running;
-    {
-      std::lock_guard lock(camera_state_[c]->error_mutex);
-      d.error = camera_state_[c]->error;
-    }
+    d.error = camera_state_[c]->error_now();
     d.camera = cameras_[c]->counters();
     d.controls = cameras_[c]->exposure_gain();
     d.control_ranges = cameras_[c]->exposure_gain_ranges();
@@ -440,8 +431,7 @@ SessionStatus CaptureSession::status() const {
   if (microphone_) {
     s.microphone.id = microphone_->description().id;
     s.microphone.running = mic_state_.running;
-    std::lock_guard lock(mic_state_.error_mutex);
-    s.microphone.error = mic_state_.error;
+    s.microphone.error = mic_state_.error_now();
     s.microphone.microphone = microphone_->counters();
   }
   s.slots = ring_ ? ring_->written() : 0;

@@ -121,6 +121,10 @@ class CaptureSession {
     std::atomic<uint64_t> late_fragments{0};  // repeated pieces of frames already seen
     mutable std::mutex error_mutex;
     std::string error;
+    std::string error_now() const {  // why it stopped, read from any thread
+      std::lock_guard lock(error_mutex);
+      return error;
+    }
   };
   std::vector<std::unique_ptr<DeviceState>> camera_state_;
   DeviceState mic_state_;
