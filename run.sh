@@ -23,6 +23,7 @@ packages=(
   libopencv-dev
   libespeak-ng-dev espeak-ng
   libaravis-dev libusb-1.0-0-dev aravis-tools-cli libv4l-dev libasound2-dev alsa-utils
+  aravis-tools  # arv-fake-gv-camera-0.8: the GigE Vision camera on loopback the tests start
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev ffmpeg
   libglfw3-dev libepoxy-dev libglm-dev libimgui-dev libgl1-mesa-dri libassimp-dev libstb-dev
   xvfb xauth xdotool imagemagick iproute2
