@@ -2,13 +2,15 @@
 
 #include <exception>
 
+#include "background_thread.h"
 #include "thread_name.h"
 
 namespace speechface::app {
 
-JobQueue::JobQueue(std::string thread_name, Failed failed)
+JobQueue::JobQueue(std::string thread_name, Failed failed, Priority priority)
     : thread_name_(std::move(thread_name)),
       failed_(std::move(failed)),
+      priority_(priority),
       thread_([this] { loop(); }) {}
 
 JobQueue::~JobQueue() {
@@ -41,6 +43,7 @@ void JobQueue::stop() {
 
 void JobQueue::loop() {
   name_this_thread(thread_name_);
+  if (priority_ == Priority::kBackground) run_this_thread_in_background();
   for (;;) {
     std::pair<std::string, std::function<void()>> job;
     {

@@ -46,8 +46,15 @@ int to_texture_layout(const capture::Image& img, std::vector<uint8_t>& out) {
 LiveSession::LiveSession(const LiveOptions& options)
     : options_(options),
       markers_(vision::MarkerSet::load(asset_path("markers/mpeg4_27.csv"))),
-      jobs_("sf-jobs", [this](const std::string& job,
-                              const std::string& why) { log(job + " failed: " + why); }),
+      model_jobs_(
+          "sf-model",
+          [this](const std::string& job, const std::string& why) { log(job + " failed: " + why); },
+          JobQueue::Priority::kBackground),
+      jobs_("sf-jobs",
+            [this](const std::string& job, const std::string& why) {
+              std::lock_guard lock(mutex_);
+              message_ = job + " failed: " + why;
+            }),
       device_jobs_("sf-devices", [this](const std::string& job, const std::string& why) {
         std::lock_guard lock(mutex_);
         message_ = job + " failed: " + why;
@@ -90,12 +97,13 @@ LiveSession::LiveSession(const LiveOptions& options)
     close_capture();
     throw;
   }
-  handle(ui::RescanDevices{});  // first: a second or two, where the demo model takes longer
-  if (devices_.rig) post_job("building the demo model", [this] { make_demo_model(); });
+  handle(ui::RescanDevices{});  // a second or two, beside the demo model on its own thread
+  if (devices_.rig) post_model_job("building the demo model", [this] { make_demo_model(); });
 }
 
 LiveSession::~LiveSession() {
   running_ = false;
+  model_jobs_.stop();
   jobs_.stop();
   device_jobs_.stop();
   if (playback_thread_.joinable()) playback_thread_.join();
@@ -109,6 +117,10 @@ void LiveSession::log(const std::string& line) {
 
 void LiveSession::post_job(const std::string& name, std::function<void()> job) {
   jobs_.post(name, std::move(job));
+}
+
+void LiveSession::post_model_job(const std::string& name, std::function<void()> job) {
+  model_jobs_.post(name, std::move(job));
 }
 
 void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {

@@ -1,11 +1,12 @@
 // The live application: devices and capture (CaptureSession), a vision worker
 // (tracks the newest frame pair), an audio worker (streaming lip-sync on every
-// slot's audio), a job thread for long work (tracking takes, training,
-// evaluating, calibrating, scripted takes on the simulated rig, switching
-// devices) and optional delayed audio playback. Owns and joins every thread.
+// slot's audio), job threads for long work (the model's: tracking takes,
+// training, evaluating, on a lowered thread; the session's: recording takes,
+// calibrating; the devices': switching them) and optional delayed audio
+// playback. Owns and joins every thread.
 // The panel thread calls snapshot() each frame and handle() for each command;
 // both are thread-safe. The devices can be switched, stopped and started while
-// it runs: the job thread stops the two workers, replaces the capture session
+// it runs: the devices' job thread stops the two workers, replaces the capture session
 // and starts them again on it.
 #pragma once
 
@@ -92,7 +93,13 @@ class LiveSession {
   // The live latency (sound to face on screen) over the last frames, in ms:
   // median and 95th percentile; {0, 0} before any. With mutex_ held.
   std::pair<double, double> latency_median_p95() const;
+  // The session's jobs (recording, calibrating, chessboard pairs, looking for
+  // devices), in order.
   void post_job(const std::string& name, std::function<void()> job);
+  // The model's jobs (tracking takes, training, evaluating, the demo model), in
+  // order, below the panel's priority; a take records while they run.
+  void post_model_job(const std::string& name, std::function<void()> job);
+  // The model's jobs' progress, shown in the Model tab.
   void log(const std::string& line);
   void set_models(std::shared_ptr<const audio::Predictor> paper,
                   std::shared_ptr<const audio::Predictor> causal, const std::string& summary);
@@ -105,6 +112,9 @@ class LiveSession {
   void save_chessboard_pair(const std::array<capture::Image, 2>& pair, int inner_cols,
                             int inner_rows);
   void calibrate(const ui::RunCalibration& board);
+  // Reads the session's takes from disk into takes_. Both job threads call
+  // it; refresh_mutex_ keeps a later reading from being overwritten by an
+  // earlier one.
   void refresh_takes();
   // The Model tab's takes left out, kept in the session as left_out_takes.txt.
   void load_left_out();
@@ -138,12 +148,13 @@ class LiveSession {
   std::atomic<bool> running_{true};
   std::atomic<bool> workers_running_{false};  // the vision and audio workers' own stop
   std::thread vision_thread_, audio_thread_, playback_thread_;
-  // Set by the job thread only while the vision and audio workers are stopped,
+  // Set by the devices' job thread only while the vision and audio workers are stopped,
   // who read them without a lock; the panel's reads take mutex_.
   Devices devices_;
   std::shared_ptr<CaptureSession> capture_;           // null while the devices are stopped
   std::unique_ptr<vision::LiveFaceTracker> tracker_;  // the vision worker's
 
+  std::mutex refresh_mutex_;  // refresh_takes()'s alone
   mutable std::mutex mutex_;  // guards everything below
   bool devices_changing_ = false;
   // vision
@@ -202,8 +213,9 @@ class LiveSession {
   std::vector<ui::ScoreLine> scores_;
   std::vector<float> plot_true_[4], plot_pred_[4];
 
-  // Last, so that their threads go first: one for long jobs, one for device changes.
-  JobQueue jobs_, device_jobs_;
+  // Last, so that their threads go first: the model's jobs, the session's, and
+  // device changes.
+  JobQueue model_jobs_, jobs_, device_jobs_;
 };
 
 }  // namespace speechface::app

@@ -1,4 +1,6 @@
-// LiveSession's long jobs, run one at a time on the job thread.
+// LiveSession's long jobs: the model's (the demo model, tracking takes,
+// training, evaluating) on the model's job thread, and the session's
+// (recording, calibrating, chessboard pairs, looking for devices) on its own.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -101,9 +103,12 @@ void LiveSession::record_take() {
       }
       if (chosen) break;
     }
-    sim_cycles_used_[sentence].insert(chosen->cycle);  // the job thread's alone
+    sim_cycles_used_[sentence].insert(chosen->cycle);  // the session's job thread's alone
     const auto& s = *chosen;
-    log("waiting for the speaker to start \"" + info.sentence + "\"");
+    {
+      std::lock_guard lock(mutex_);
+      message_ = "waiting for the speaker to start \"" + info.sentence + "\"";
+    }
     while (running_ && simulated_sample_now(*devices_.sim_epoch, t) < start) {
       std::this_thread::sleep_for(5ms);
       std::lock_guard lock(mutex_);
@@ -171,7 +176,8 @@ void LiveSession::scan_devices() {
   try {
     found = discover_devices();
   } catch (const std::exception& e) {
-    log(std::string("looking for devices: ") + e.what());
+    std::lock_guard lock(mutex_);
+    message_ = std::string("looking for devices: ") + e.what();
   }
   std::lock_guard lock(mutex_);
   found_ = std::move(found);
@@ -179,6 +185,7 @@ void LiveSession::scan_devices() {
 }
 
 void LiveSession::refresh_takes() {
+  std::lock_guard reading(refresh_mutex_);
   std::vector<ui::TakeLine> lines;
   const auto root = options_.session_dir / "takes";
   if (std::filesystem::exists(root)) {

@@ -132,6 +132,7 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     s.board_square_mm = board.square_mm;
   }
   s.job = jobs_.running();
+  s.model_job = model_jobs_.running();
   s.job_log = job_log_;
   s.scores = scores_;
   for (int p = 0; p < 4; ++p) {
@@ -256,8 +257,10 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             pending_calibration_ = calibration_;
             calibration_summary_ = "the simulated rig's own cameras (exact)";
           },
-          [&](const ui::TrackTakes&) { post_job("tracking takes", [this] { track_takes(); }); },
-          [&](const ui::TrainModel&) { post_job("training", [this] { train(); }); },
+          [&](const ui::TrackTakes&) {
+            post_model_job("tracking takes", [this] { track_takes(); });
+          },
+          [&](const ui::TrainModel&) { post_model_job("training", [this] { train(); }); },
           [&](const ui::ChooseTakes& c) {
             std::lock_guard lock(mutex_);
             for (const auto& id : c.ids) {
@@ -273,9 +276,9 @@ void LiveSession::handle(const ui::PanelCommand& command) {
               message_ = e.what();
             }
           },
-          [&](const ui::EvaluateModel&) { post_job("evaluating", [this] { evaluate(); }); },
+          [&](const ui::EvaluateModel&) { post_model_job("evaluating", [this] { evaluate(); }); },
           [&](const ui::UseDemoModel&) {
-            post_job("building the demo model", [this] { make_demo_model(); });
+            post_model_job("building the demo model", [this] { make_demo_model(); });
           },
           [&](const ui::SetLive& c) {
             std::lock_guard lock(mutex_);

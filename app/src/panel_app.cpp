@@ -105,6 +105,7 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["chessboard_pairs"] = s.chessboard_pairs;
   j["calibration"] = s.calibration_summary;
   j["job"] = s.job;
+  j["model_job"] = s.model_job;
   j["message"] = s.message;
   j["cameras"] = nlohmann::json::array();
   for (const auto& c : s.cameras)

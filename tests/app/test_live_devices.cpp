@@ -87,7 +87,7 @@ TEST(LiveDevices, TheSessionsThreadsAreNamed) {
   ASSERT_TRUE(streaming_at(snap, 60));
   const auto names = thread_names();
   for (const char* n : {"sf-camera-0", "sf-camera-1", "sf-microphone", "sf-av-sync", "sf-vision",
-                        "sf-lip-sync", "sf-playback", "sf-jobs", "sf-devices"})
+                        "sf-lip-sync", "sf-playback", "sf-model", "sf-jobs", "sf-devices"})
     EXPECT_TRUE(names.count(n)) << n;
 }
 
@@ -114,10 +114,11 @@ int this_threads_nice() {
 }
 
 // On a loaded machine the panel's frame and the audio come first: the live
-// tracker and the simulated rig's cameras, which draw each frame, run five
-// nice steps below the rest. The threads that start capture and recording
-// threads (the job queues) are not lowered, or what they start would be too.
-TEST(LiveDevices, TheTrackerAndTheSimulatedCamerasYieldToThePanelAndTheAudio) {
+// tracker, the simulated rig's cameras, which draw each frame, and the model's
+// jobs (training...) run five nice steps below the rest. The threads that
+// start capture and recording threads (the session's and the devices' job
+// queues) are not lowered, or what they start would be too.
+TEST(LiveDevices, TheTrackerTheSimulatedCamerasAndTrainingYieldToThePanelAndTheAudio) {
   const int base = this_threads_nice();
   app::LiveSession session(quiet_simulated_rig("live-priorities"));
   const ui::PanelSnapshot snap = wait_for(
@@ -125,7 +126,7 @@ TEST(LiveDevices, TheTrackerAndTheSimulatedCamerasYieldToThePanelAndTheAudio) {
   ASSERT_TRUE(streaming_at(snap, 60));
   const auto nice = thread_nice_values();
   const int lowered = std::min(base + app::kBackgroundNice, 19);
-  for (const char* n : {"sf-vision", "sf-camera-0", "sf-camera-1"})
+  for (const char* n : {"sf-vision", "sf-camera-0", "sf-camera-1", "sf-model"})
     EXPECT_EQ(nice.at(n), std::set<int>{lowered}) << n;
   for (const char* n :
        {"sf-microphone", "sf-av-sync", "sf-lip-sync", "sf-playback", "sf-jobs", "sf-devices"})

@@ -101,6 +101,35 @@ TEST(LiveRecording, TheOperatorsScriptIsRecordedInTurnAndASessionGoesOnWhereItSt
   }
 }
 
+// The model's jobs have a thread of their own: training does not wait for the
+// take being recorded (nor a take for training), and says what it needs.
+TEST(LiveRecording, TheModelsJobsRunWhileATakeRecords) {
+  app::LiveSession session(quiet_simulated_rig("live-record-and-train"));
+  ui::PanelSnapshot snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) {
+        return s.model_job.empty() && s.job_log.find("is live") != std::string::npos;
+      },
+      120s);
+  ASSERT_NE(snap.job_log.find("the demo model is live"), std::string::npos) << snap.job_log;
+  session.handle(ui::StartRecording{});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.recording; }, 60s);
+  ASSERT_TRUE(snap.recording) << snap.message;
+  session.handle(ui::TrainModel{});  // no corpus in this session yet
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.job_log.find("training failed") == 0; },
+      60s);
+  EXPECT_EQ(snap.job_log, "training failed: no corpus yet: record and track takes first");
+  EXPECT_TRUE(snap.recording) << "training waited for the take to end";
+  EXPECT_EQ(snap.job, "recording a take");
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.takes.size() == 1 && s.job.empty(); },
+      90s);
+  ASSERT_EQ(snap.takes.size(), 1u) << snap.message;
+  EXPECT_EQ(snap.takes[0].status, "complete") << snap.message;
+}
+
 TEST(LiveRecording, AScriptThatCannotBeUsedIsRefusedWithTheReason) {
   app::LiveOptions o = quiet_simulated_rig("live-bad-script");
   o.script = o.session_dir / "no_such_script.txt";

@@ -59,7 +59,7 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
     if (s.recording) {
       out.push_back(StopRecording{});
     } else {
-      out.push_back(StartRecording{});  // waits for a job that is running, once
+      out.push_back(StartRecording{});  // waits for a session job running (calibrating), once
     }
   }
   // H holds the camera pictures still for clicking, and lets them go.

@@ -119,7 +119,8 @@ void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
   if (ImGui::Button("Capture pair")) out.push_back(CaptureChessboardPair{form.cols, form.rows});
   ImGui::SameLine();
   ImGui::Text("%d pairs", s.chessboard_pairs);
-  ImGui::BeginDisabled(s.chessboard_pairs < 3);
+  // One session job at a time: no calibrating while a take records.
+  ImGui::BeginDisabled(s.chessboard_pairs < 3 || !s.job.empty());
   if (ImGui::Button("Calibrate"))
     out.push_back(RunCalibration{form.cols, form.rows, static_cast<double>(form.square_mm)});
   ImGui::EndDisabled();
@@ -127,6 +128,7 @@ void draw_calibration(const PanelSnapshot& s, CalibrationForm& form,
     ImGui::SameLine();
     if (ImGui::Button("Use the simulated rig's cameras")) out.push_back(UseSimulatedCalibration{});
   }
+  if (!s.job.empty()) ImGui::TextColored({1, 0.85f, 0.4f, 1}, "working: %s", s.job.c_str());
   ImGui::TextWrapped("%s", s.calibration_summary.c_str());
 }
 
@@ -175,7 +177,7 @@ void choose_takes(const PanelSnapshot& s, Controls& controls, std::vector<PanelC
 void draw_model(const PanelSnapshot& s, Controls& controls, std::vector<PanelCommand>& out) {
   ImGui::TextWrapped("%s", s.model_summary.c_str());
   choose_takes(s, controls, out);
-  const bool busy = !s.job.empty();
+  const bool busy = !s.model_job.empty();
   ImGui::BeginDisabled(busy);
   if (ImGui::Button("Track takes")) out.push_back(TrackTakes{});
   ImGui::SameLine();
@@ -184,7 +186,7 @@ void draw_model(const PanelSnapshot& s, Controls& controls, std::vector<PanelCom
   if (ImGui::Button("Evaluate")) out.push_back(EvaluateModel{});
   if (ImGui::Button("Use the built-in demo model")) out.push_back(UseDemoModel{});
   ImGui::EndDisabled();
-  if (busy) ImGui::TextColored({1, 0.85f, 0.4f, 1}, "working: %s", s.job.c_str());
+  if (busy) ImGui::TextColored({1, 0.85f, 0.4f, 1}, "working: %s", s.model_job.c_str());
   if (!s.job_log.empty()) ImGui::TextWrapped("%s", s.job_log.c_str());
   if (!s.scores.empty()) {
     ImGui::Separator();

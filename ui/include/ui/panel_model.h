@@ -111,9 +111,11 @@ struct PanelSnapshot {
   bool chessboard_held = false;        // the simulated operator holds up the rig's board
   int board_cols = 9, board_rows = 6;  // the board this rig is calibrated with
   double board_square_mm = 25;
+  // The session's job running now (recording a take, calibrating...), or "".
+  std::string job;
   // Model
-  std::string job;  // the background job running now, or ""
-  std::string job_log;
+  std::string model_job;          // the model's job running now (training...), or ""
+  std::string job_log;            // the model's jobs' progress
   std::vector<ScoreLine> scores;  // Table 2; the last row is the mean
   std::vector<float> plot_true[4], plot_pred[4];
   std::string model_summary;
