@@ -123,6 +123,13 @@ void LiveSession::post_model_job(const std::string& name, std::function<void()> 
   model_jobs_.post(name, std::move(job));
 }
 
+std::vector<vision::Vec2> LiveSession::simulated_marker_pixels(int camera,
+                                                               int64_t device_t_ns) const {
+  const double t = static_cast<double>(device_t_ns) / 1e9;
+  return devices_.rig->marker_pixels(camera,
+                                     simulated_state(*devices_.speaker, t, devices_.sim_sway));
+}
+
 void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
   name_this_thread("sf-vision");
   // The live tracker yields to the panel's frame on a loaded machine: it
@@ -224,11 +231,9 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                          vision_commands_.push_back(p);
                          return;
                        }
-                       const double t = static_cast<double>(slot.frames[0].info.device_t_ns) / 1e9;
-                       const vision::RigState st =
-                           simulated_state(*devices_.speaker, t, devices_.sim_sway);
                        for (int c = 0; c < 2; ++c) {
-                         const auto px = devices_.rig->marker_pixels(c, st);
+                         const auto px =
+                             simulated_marker_pixels(c, slot.frames[c].info.device_t_ns);
                          for (size_t m = 0; m < px.size(); ++m)
                            tracker_->place(c, static_cast<int>(m), px[m], slot.frames[c].image);
                        }
@@ -257,19 +262,16 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                      },
                      [&](const ui::ClearMarkers&) { tracker_->clear(); },
                      [&](const ui::CaptureNeutral&) { tracker_->capture_neutral(); },
-                     [&](const auto&) {}},
+                     [&](const auto&) {}},  // the rest are not the vision worker's
           command);
     }
     std::vector<vision::Vec2> truth[2];
     if (fresh) {
       track(slot);
       if (devices_.rig) {  // where the simulated markers really are in these pictures
-        for (int c = 0; c < 2; ++c) {
-          if (!slot.has_frame[c]) continue;
-          const double t = static_cast<double>(slot.frames[c].info.device_t_ns) / 1e9;
-          truth[c] = devices_.rig->marker_pixels(
-              c, simulated_state(*devices_.speaker, t, devices_.sim_sway));
-        }
+        for (int c = 0; c < 2; ++c)
+          if (slot.has_frame[c])
+            truth[c] = simulated_marker_pixels(c, slot.frames[c].info.device_t_ns);
       }
       for (int c = 0; c < 2; ++c)  // outside the lock: the panel thread waits for none of it
         if (slot.has_frame[c]) channels[c] = to_texture_layout(slot.frames[c].image, copied[c]);

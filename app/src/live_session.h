@@ -142,6 +142,9 @@ class LiveSession {
   // itself when all are. mutex_ held.
   int next_unrecorded(int from) const;
   void write_take_init(const std::filesystem::path& take);
+  // Where the simulated speaker's markers are in camera `camera`'s picture of
+  // device time `device_t_ns`. The simulated rig only (devices_.rig).
+  std::vector<vision::Vec2> simulated_marker_pixels(int camera, int64_t device_t_ns) const;
 
   LiveOptions options_;  // its devices: the ones chosen last (guarded by mutex_)
   vision::MarkerSet markers_;

@@ -53,10 +53,9 @@ void LiveSession::write_take_init(const std::filesystem::path& take) {
   if (reader.frames().empty()) return;
   vision::MarkerInit init;
   if (devices_.rig) {
-    const double t = static_cast<double>(reader.frames().front().device_t_ns) / 1e9;
-    const vision::RigState s = simulated_state(*devices_.speaker, t, devices_.sim_sway);
     for (int c = 0; c < 2; ++c) {
-      for (const auto& p : devices_.rig->marker_pixels(c, s)) init.positions[c].push_back(p);
+      for (const auto& p : simulated_marker_pixels(c, reader.frames().front().device_t_ns))
+        init.positions[c].push_back(p);
     }
     vision::write_marker_init(take / "sim_init.csv", markers_, init);
   }
