@@ -17,9 +17,10 @@ using namespace std::chrono_literals;
 
 TEST(LiveModel, EvaluateScoresThePapersModeAndTheCausalOne) {
   app::LiveSession session(test::quiet_simulated_rig("live-model"));
-  session.handle(ui::EvaluateModel{});  // after the demo model, in the job queue
+  session.handle(ui::EvaluateModel{});  // after the demo model, in the model's job queue
   const ui::PanelSnapshot snap = test::wait_for(
-      session, [](const ui::PanelSnapshot& s) { return !s.scores.empty() && s.job.empty(); }, 600s);
+      session, [](const ui::PanelSnapshot& s) { return !s.scores.empty() && s.model_job.empty(); },
+      600s);
   ASSERT_EQ(snap.scores.size(), 5u) << snap.job_log;
   for (int p = 0; p < 4; ++p) {
     const ui::ScoreLine& l = snap.scores[static_cast<size_t>(p)];
@@ -49,7 +50,7 @@ int held_out_frames(const ui::PanelSnapshot& s) {
 }
 
 bool idle(const ui::PanelSnapshot& s) {
-  return s.job.empty();
+  return s.model_job.empty();
 }
 
 TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
@@ -60,7 +61,7 @@ TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
   int all_frames = 0;
   {
     app::LiveSession session(o);
-    session.handle(ui::EvaluateModel{});  // after the demo model, in the job queue
+    session.handle(ui::EvaluateModel{});  // after the demo model, in the model's job queue
     ui::PanelSnapshot snap = test::wait_for(
         session, [](const ui::PanelSnapshot& s) { return !s.scores.empty() && idle(s); }, 600s);
     ASSERT_FALSE(snap.scores.empty()) << snap.job_log;
