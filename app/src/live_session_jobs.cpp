@@ -246,6 +246,7 @@ void LiveSession::track_takes() {
   const auto corpus = options_.session_dir / "corpus";
   int n = 0;
   for (const auto& t : todo) {
+    if (!running_) return;  // the panel is closing: the takes tracked so far stay tracked
     log("tracking " + t.id + " (" + std::to_string(++n) + " of " + std::to_string(todo.size()) +
         ")");
     capture::TakeReader take(t.dir);

@@ -1,6 +1,7 @@
 #include "panel_app.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <fstream>
@@ -255,6 +256,13 @@ int run_panel(const PanelAppOptions& o) {
     if (last) break;
     if (!live) window.pace();
   }
+  // The window goes at once. A take being recorded is finished, and the
+  // model's job stops at its next step (tracking: after the take it is on),
+  // as the session closes.
+  window.hide();
+  session.snapshot(snap);
+  for (const std::string& job : {snap.job, snap.model_job})
+    if (!job.empty()) std::fprintf(stderr, "speechface: closing: finishing %s\n", job.c_str());
   return 0;
 }
 

@@ -146,6 +146,11 @@ bool PanelWindow::should_close() const {
   return g_stop || glfwWindowShouldClose(window_);
 }
 
+void PanelWindow::hide() {
+  glfwHideWindow(window_);
+  glfwPollEvents();
+}
+
 void PanelWindow::poll() {
   glfwPollEvents();
 }

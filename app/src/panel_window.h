@@ -27,6 +27,9 @@ class PanelWindow {
   PanelWindow& operator=(const PanelWindow&) = delete;
 
   bool should_close() const;
+  // Takes the window off the screen (closing: what is left to finish goes on
+  // behind it).
+  void hide();
   void poll();
   void new_frame();  // ImGui's
   // Clears the back buffer, calls `beneath` (the face, drawn into its

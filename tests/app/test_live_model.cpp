@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <string>
 
 #include "live_session_waits.h"
 #include "synthetic_corpus.h"
@@ -116,6 +118,61 @@ TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
     session.handle(ui::ChooseTakes{every, true});
   }
   EXPECT_EQ(test::read_text(o.session_dir / "left_out_takes.txt").find("_r"), std::string::npos);
+}
+
+// Closing the panel while takes are being tracked stops after the take being
+// tracked: the window does not wait for all of them. Those tracked stay so,
+// and Track takes goes on with the rest next time.
+TEST(LiveModel, ClosingWhileTrackingStopsAfterTheTakeBeingTracked) {
+  const app::LiveOptions o = test::quiet_simulated_rig("live-close-tracking");
+  {
+    app::LiveSession session(o);
+    session.handle(ui::StartRecording{});
+    const ui::PanelSnapshot snap = test::wait_for(
+        session, [](const ui::PanelSnapshot& s) { return s.takes.size() == 1 && s.job.empty(); },
+        90s);
+    ASSERT_EQ(snap.takes.size(), 1u) << snap.message;
+    ASSERT_EQ(snap.takes[0].status, "complete") << snap.message;
+  }
+  // Seven more takes, copies of that one.
+  const auto takes = o.session_dir / "takes";
+  const auto first = std::filesystem::directory_iterator(takes)->path();
+  constexpr int kTakes = 8;
+  for (int n = 1; n < kTakes; ++n)
+    std::filesystem::copy(first, takes / (first.filename().string() + "_copy" + std::to_string(n)),
+                          std::filesystem::copy_options::recursive);
+  const auto tracked = [&] {  // takes with their lips in the corpus
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(takes))
+      n += std::filesystem::exists(o.session_dir / "corpus" /
+                                   (e.path().filename().string() + ".csv"));
+    return n;
+  };
+  {
+    app::LiveSession session(o);
+    session.handle(ui::TrackTakes{});
+    const ui::PanelSnapshot snap = test::wait_for(
+        session,
+        [](const ui::PanelSnapshot& s) {
+          return s.job_log.find("(2 of " + std::to_string(kTakes) + ")") != std::string::npos;
+        },
+        120s);
+    ASSERT_NE(snap.job_log.find("(2 of 8)"), std::string::npos) << snap.job_log;
+  }  // closed while the second take is being tracked
+  const int after_closing = tracked();
+  EXPECT_GE(after_closing, 1);
+  EXPECT_LE(after_closing, 3) << "closing waited for more takes than the one being tracked";
+  {
+    app::LiveSession session(o);
+    session.handle(ui::TrackTakes{});
+    const ui::PanelSnapshot snap = test::wait_for(
+        session,
+        [](const ui::PanelSnapshot& s) { return idle(s) && s.job_log.rfind("tracked ", 0) == 0; },
+        600s);
+    EXPECT_EQ(snap.job_log.find("tracked " + std::to_string(kTakes - after_closing) + " takes"), 0u)
+        << snap.job_log;
+    EXPECT_EQ(tracked(), kTakes);
+  }
 }
 
 }  // namespace
