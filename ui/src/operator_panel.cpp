@@ -92,7 +92,13 @@ void OperatorPanel::draw(const PanelSnapshot& s, std::vector<PanelCommand>& out)
   if (ImGui::Begin("Session", nullptr, fixed)) {
     ImGui::TextColored({0.6f, 0.8f, 1.0f, 1.0f}, "speechface%s",
                        s.simulated ? "  (simulated rig)" : "");
+    // The status line has room for three lines whatever it says, so that the
+    // tabs and their buttons stay where they are as it changes.
+    const float top = ImGui::GetCursorPosY();
     ImGui::TextWrapped("%s", s.message.c_str());
+    const float room = 3 * ImGui::GetTextLineHeightWithSpacing();
+    if (const float used = ImGui::GetCursorPosY() - top; used < room)
+      ImGui::Dummy({0, room - used - ImGui::GetStyle().ItemSpacing.y});
     ImGui::Separator();
     if (ImGui::BeginTabBar("tabs")) {
       // Each tab's button is marked, whether its page is the one open or not.
