@@ -123,6 +123,20 @@ TEST(LiveRecording, TheModelsJobsRunWhileATakeRecords) {
   EXPECT_EQ(snap.job_log, "training failed: no corpus yet: record and track takes first");
   EXPECT_TRUE(snap.recording) << "training waited for the take to end";
   EXPECT_EQ(snap.job, "recording a take");
+  // Tracking reads the takes on disk, the one being recorded too: that one is
+  // listed as recording, and not tracked.
+  session.handle(ui::TrackTakes{});
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) {
+        return s.job_log.rfind("no new complete", 0) == 0 || s.job_log.rfind("tracked ", 0) == 0;
+      },
+      60s);
+  if (snap.job_log.rfind("no new complete", 0) == 0) {  // else the take had ended already
+    ASSERT_EQ(snap.takes.size(), 1u);
+    EXPECT_EQ(snap.takes[0].status, "recording");
+    EXPECT_FALSE(snap.takes[0].tracked);
+  }
   snap = wait_for(
       session, [](const ui::PanelSnapshot& s) { return s.takes.size() == 1 && s.job.empty(); },
       90s);
