@@ -148,27 +148,26 @@ TEST(LiveModel, ClosingWhileTrackingStopsAfterTheTakeBeingTracked) {
                                    (e.path().filename().string() + ".csv"));
     return n;
   };
+  const std::string second = "(2 of " + std::to_string(kTakes) + ")";
   {
     app::LiveSession session(o);
     session.handle(ui::TrackTakes{});
     const ui::PanelSnapshot snap = test::wait_for(
         session,
-        [](const ui::PanelSnapshot& s) {
-          return s.job_log.find("(2 of " + std::to_string(kTakes) + ")") != std::string::npos;
-        },
+        [&](const ui::PanelSnapshot& s) { return s.job_log.find(second) != std::string::npos; },
         120s);
-    ASSERT_NE(snap.job_log.find("(2 of 8)"), std::string::npos) << snap.job_log;
+    ASSERT_NE(snap.job_log.find(second), std::string::npos) << snap.job_log;
   }  // closed while the second take is being tracked
   const int after_closing = tracked();
   EXPECT_GE(after_closing, 1);
-  EXPECT_LE(after_closing, 3) << "closing waited for more takes than the one being tracked";
+  ASSERT_LE(after_closing, 3) << "closing waited for more takes than the one being tracked";
   {
     app::LiveSession session(o);
     session.handle(ui::TrackTakes{});
     const ui::PanelSnapshot snap = test::wait_for(
         session,
         [](const ui::PanelSnapshot& s) { return idle(s) && s.job_log.rfind("tracked ", 0) == 0; },
-        600s);
+        300s);
     EXPECT_EQ(snap.job_log.find("tracked " + std::to_string(kTakes - after_closing) + " takes"), 0u)
         << snap.job_log;
     EXPECT_EQ(tracked(), kTakes);
