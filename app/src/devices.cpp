@@ -78,7 +78,6 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
           },
           epoch, settings);
       d.cameras.push_back(std::move(cam));
-      d.simulated_cameras.push_back(true);
     } else if (kind == "replay") {
       std::string dir = arg;
       int cam = static_cast<int>(d.cameras.size());
@@ -89,25 +88,23 @@ Devices open_devices(const std::vector<std::string>& cameras, const std::string&
         cam = std::stoi(arg.substr(last + 1));
       }
       d.cameras.push_back(std::make_unique<capture::ReplayCamera>(dir, cam, settings));
-      d.simulated_cameras.push_back(false);
     } else if (kind == "aravis") {
       if (arg.empty()) {
         throw std::invalid_argument("camera '" + spec +
                                     "': name the camera, e.g. aravis:127.0.0.1");
       }
       d.cameras.push_back(capture::make_aravis_camera(arg, settings));
-      d.simulated_cameras.push_back(false);
     } else if (kind == "v4l2") {
       if (arg.empty())
         throw std::invalid_argument("camera '" + spec +
                                     "': give the device, e.g. v4l2:/dev/video0");
       d.cameras.push_back(capture::make_v4l2_camera(arg, settings));
-      d.simulated_cameras.push_back(false);
     } else {
       throw std::invalid_argument("camera '" + spec +
                                   "': unknown; use virtual:0|1, aravis:<id>, v4l2:/dev/videoN or "
                                   "replay:<take dir>[:<camera>]");
     }
+    d.simulated_cameras.push_back(kind == "virtual");
   }
   if (microphone == "virtual") {
     need_speaker();
