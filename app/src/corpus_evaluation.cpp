@@ -15,8 +15,8 @@ std::string label_of(const audio::ModelSettings& s) {
 }  // namespace
 
 std::vector<LabelledEvaluation> evaluate_corpus(const audio::Corpus& corpus,
-                                                const audio::ModelSettings& settings,
-                                                bool compare) {
+                                                const audio::ModelSettings& settings, bool compare,
+                                                std::stop_token stop) {
   std::vector<audio::ModelSettings> runs{settings};
   if (compare) {
     runs.clear();
@@ -36,9 +36,9 @@ std::vector<LabelledEvaluation> evaluate_corpus(const audio::Corpus& corpus,
   for (const auto& s : runs) {
     auto it = data.find(s.features.kind);
     if (it == data.end()) {
-      it = data.emplace(s.features.kind, audio::load_corpus(corpus, s.features)).first;
+      it = data.emplace(s.features.kind, audio::load_corpus(corpus, s.features, stop)).first;
     }
-    results.push_back({label_of(s), audio::cross_validate_by_repetition(it->second, s)});
+    results.push_back({label_of(s), audio::cross_validate_by_repetition(it->second, s, stop)});
   }
   return results;
 }

@@ -13,6 +13,7 @@
 #include "background_thread.h"
 #include "capture/alsa_playback.h"
 #include "capture/sentence_script.h"
+#include "capture/stop.h"
 #include "model_building.h"
 #include "overloaded.h"
 #include "playback_delay.h"
@@ -98,11 +99,15 @@ LiveSession::LiveSession(const LiveOptions& options)
     throw;
   }
   handle(ui::RescanDevices{});  // a second or two, beside the demo model on its own thread
-  if (devices_.rig) post_model_job("building the demo model", [this] { make_demo_model(); });
+  if (devices_.rig) post_demo_model();
 }
 
 LiveSession::~LiveSession() {
-  running_ = false;
+  {
+    std::lock_guard lock(mutex_);
+    running_ = false;
+    model_stop_.request_stop();  // a model job starting later asks its own (post_model_job)
+  }
   model_jobs_.stop();
   jobs_.stop();
   device_jobs_.stop();
@@ -119,8 +124,36 @@ void LiveSession::post_job(const std::string& name, std::function<void()> job) {
   jobs_.post(name, std::move(job));
 }
 
-void LiveSession::post_model_job(const std::string& name, std::function<void()> job) {
-  model_jobs_.post(name, std::move(job));
+void LiveSession::post_model_job(const std::string& name, const std::string& kept,
+                                 std::function<void(std::stop_token)> job) {
+  model_jobs_.post(name, [this, name, kept, job = std::move(job)] {
+    std::stop_token stop;
+    {  // the panel shows the job once Stop reaches it
+      std::lock_guard lock(mutex_);
+      model_stop_ = std::stop_source();
+      if (!running_) model_stop_.request_stop();  // closing already
+      stop = model_stop_.get_token();
+      model_job_ = name;
+    }
+    const auto finished = [this] {
+      std::lock_guard lock(mutex_);
+      model_job_.clear();
+    };
+    try {
+      job(stop);
+    } catch (const capture::Stopped& e) {
+      log(name + ": " + e.what() + "; " + kept);
+    } catch (...) {
+      finished();
+      throw;
+    }
+    finished();
+  });
+}
+
+void LiveSession::post_demo_model() {
+  post_model_job("building the demo model", "Use the built-in demo model builds it again",
+                 [this](std::stop_token stop) { make_demo_model(stop); });
 }
 
 std::vector<vision::Vec2> LiveSession::simulated_marker_pixels(int camera,

@@ -20,6 +20,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <utility>
@@ -97,18 +98,23 @@ class LiveSession {
   // devices), in order.
   void post_job(const std::string& name, std::function<void()> job);
   // The model's jobs (tracking takes, training, evaluating, the demo model), in
-  // order, below the panel's priority; a take records while they run.
-  void post_model_job(const std::string& name, std::function<void()> job);
+  // order, below the panel's priority; a take records while they run. Each is
+  // handed a token that Stop (StopModelJob) and closing ask: the job stops at
+  // its next step (capture::Stopped); the log then says so, and `kept`: what
+  // stays as it was.
+  void post_model_job(const std::string& name, const std::string& kept,
+                      std::function<void(std::stop_token)> job);
+  void post_demo_model();
   // The model's jobs' progress, shown in the Model tab.
   void log(const std::string& line);
   void set_models(std::shared_ptr<const audio::Predictor> paper,
                   std::shared_ptr<const audio::Predictor> causal, const std::string& summary);
   // Jobs.
-  void make_demo_model();
+  void make_demo_model(std::stop_token stop);
   void record_take();
-  void track_takes();
-  void train();
-  void evaluate();
+  void track_takes(std::stop_token stop);
+  void train(std::stop_token stop);
+  void evaluate(std::stop_token stop);
   void save_chessboard_pair(const std::array<capture::Image, 2>& pair, int inner_cols,
                             int inner_rows);
   void calibrate(const ui::RunCalibration& board);
@@ -213,6 +219,8 @@ class LiveSession {
   int chessboard_pairs_ = 0;
   // jobs
   std::string job_log_, message_;
+  std::string model_job_;        // the model's job running now (post_model_job), or ""
+  std::stop_source model_stop_;  // its stop
   std::vector<ui::ScoreLine> scores_;
   std::vector<float> plot_true_[4], plot_pred_[4];
 

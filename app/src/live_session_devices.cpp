@@ -143,7 +143,7 @@ void LiveSession::use_devices(const ui::UseDevices& want) {
     devices_changing_ = false;
     want_demo_model = devices_.rig && !paper_model_;
   }
-  if (want_demo_model) post_model_job("building the demo model", [this] { make_demo_model(); });
+  if (want_demo_model) post_demo_model();
 }
 
 void LiveSession::set_devices_running(bool on) {

@@ -21,10 +21,10 @@ namespace speechface::app {
 
 using namespace std::chrono_literals;
 
-void LiveSession::make_demo_model() {
+void LiveSession::make_demo_model(std::stop_token stop) {
   log("making the simulated speaker's corpus (25 takes) and training...");
-  const auto dir = ensure_demo_corpus(cache_dir() / "demo" / "corpus");
-  const LipSyncModels m = train_lip_sync_models(dir, cache_dir() / "demo" / "models");
+  const auto dir = ensure_demo_corpus(cache_dir() / "demo" / "corpus", stop);
+  const LipSyncModels m = train_lip_sync_models(dir, cache_dir() / "demo" / "models", {}, stop);
   set_models(m.paper, m.causal, "demo " + m.summary);
   log("the demo model is live: the face follows the simulated speaker");
 }
@@ -234,7 +234,7 @@ void LiveSession::save_left_out() const {
   if (!out) throw std::runtime_error(path.string() + ": cannot save the takes left out");
 }
 
-void LiveSession::track_takes() {
+void LiveSession::track_takes(std::stop_token stop) {
   refresh_takes();
   std::vector<ui::TakeLine> todo;
   {
@@ -244,28 +244,34 @@ void LiveSession::track_takes() {
     }
   }
   const auto corpus = options_.session_dir / "corpus";
+  vision::TakeTrackingOptions tracking;
+  tracking.stop = stop;
   int n = 0;
-  for (const auto& t : todo) {
-    if (!running_) return;  // the panel is closing: the takes tracked so far stay tracked
-    log("tracking " + t.id + " (" + std::to_string(++n) + " of " + std::to_string(todo.size()) +
-        ")");
-    capture::TakeReader take(t.dir);
-    const std::filesystem::path dir = t.dir;
-    const auto init_path =
-        std::filesystem::exists(dir / "init.csv") ? dir / "init.csv" : dir / "sim_init.csv";
-    const vision::TakeTrackingSummary s =
-        vision::track_take(take, markers_, vision::StereoCalibration::load(dir / "calibration.yml"),
-                           vision::read_marker_init(init_path, markers_), {}, corpus, t.id);
-    audio::add_take_to_corpus(corpus, {t.id, take.info().sentence, take.info().repetition, {}, {}},
-                              dir / "audio.wav");
-    if (!s.lost.empty()) log(t.id + ": " + s.lost.front());
+  try {
+    for (const auto& t : todo) {
+      log("tracking " + t.id + " (" + std::to_string(++n) + " of " + std::to_string(todo.size()) +
+          ")");
+      capture::TakeReader take(t.dir);
+      const std::filesystem::path dir = t.dir;
+      const auto init_path =
+          std::filesystem::exists(dir / "init.csv") ? dir / "init.csv" : dir / "sim_init.csv";
+      const vision::TakeTrackingSummary s = vision::track_take(
+          take, markers_, vision::StereoCalibration::load(dir / "calibration.yml"),
+          vision::read_marker_init(init_path, markers_), tracking, corpus, t.id);
+      audio::add_take_to_corpus(
+          corpus, {t.id, take.info().sentence, take.info().repetition, {}, {}}, dir / "audio.wav");
+      if (!s.lost.empty()) log(t.id + ": " + s.lost.front());
+    }
+  } catch (...) {  // stopped, or a take that cannot be tracked: the list shows those that were
+    refresh_takes();
+    throw;
   }
   refresh_takes();
   log(todo.empty() ? "no new complete takes to track (of those chosen)"
                    : "tracked " + std::to_string(todo.size()) + " takes into " + corpus.string());
 }
 
-void LiveSession::train() {
+void LiveSession::train(std::stop_token stop) {
   const auto corpus = options_.session_dir / "corpus";
   if (!std::filesystem::exists(corpus / "takes.csv"))
     throw std::runtime_error("no corpus yet: record and track takes first");
@@ -274,12 +280,13 @@ void LiveSession::train() {
     std::lock_guard lock(mutex_);
     left_out = left_out_;
   }
-  const LipSyncModels m = train_lip_sync_models(corpus, options_.session_dir / "models", left_out);
+  const LipSyncModels m =
+      train_lip_sync_models(corpus, options_.session_dir / "models", left_out, stop);
   set_models(m.paper, m.causal, m.summary);
   log("trained on the session's takes; the live lip-sync uses the new model");
 }
 
-void LiveSession::evaluate() {
+void LiveSession::evaluate(std::stop_token stop) {
   std::filesystem::path corpus = options_.session_dir / "corpus";
   std::set<std::string> left_out;  // the session's own takes left out, if it has a corpus
   if (!std::filesystem::exists(corpus / "takes.csv")) {
@@ -293,10 +300,10 @@ void LiveSession::evaluate() {
   const audio::Corpus c = open_chosen_corpus(corpus, left_out);
   const audio::ModelSettings paper;
   log("evaluating the paper's mode on " + corpus.string());
-  const audio::Evaluation ev = evaluate_corpus(c, paper, false).front().evaluation;
+  const audio::Evaluation ev = evaluate_corpus(c, paper, false, stop).front().evaluation;
   log("evaluating the causal mode on " + corpus.string());
   const audio::Evaluation causal =
-      evaluate_corpus(c, audio::causal_settings(paper), false).front().evaluation;
+      evaluate_corpus(c, audio::causal_settings(paper), false, stop).front().evaluation;
   std::lock_guard lock(mutex_);
   scores_.clear();
   for (size_t p = 0; p < ev.params.size() && p < causal.params.size(); ++p) {

@@ -132,7 +132,8 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     s.board_square_mm = board.square_mm;
   }
   s.job = jobs_.running();
-  s.model_job = model_jobs_.running();
+  s.model_job = model_job_;
+  s.model_job_stopping = !s.model_job.empty() && model_stop_.stop_requested();
   s.job_log = job_log_;
   s.scores = scores_;
   for (int p = 0; p < 4; ++p) {
@@ -258,9 +259,18 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             calibration_summary_ = "the simulated rig's own cameras (exact)";
           },
           [&](const ui::TrackTakes&) {
-            post_model_job("tracking takes", [this] { track_takes(); });
+            post_model_job("tracking takes",
+                           "the takes tracked before stay tracked; Track takes does the rest",
+                           [this](std::stop_token stop) { track_takes(stop); });
           },
-          [&](const ui::TrainModel&) { post_model_job("training", [this] { train(); }); },
+          [&](const ui::TrainModel&) {
+            post_model_job("training", "the live lip-sync keeps the model it had",
+                           [this](std::stop_token stop) { train(stop); });
+          },
+          [&](const ui::StopModelJob&) {
+            std::lock_guard lock(mutex_);
+            model_stop_.request_stop();
+          },
           [&](const ui::ChooseTakes& c) {
             std::lock_guard lock(mutex_);
             for (const auto& id : c.ids) {
@@ -276,10 +286,11 @@ void LiveSession::handle(const ui::PanelCommand& command) {
               message_ = e.what();
             }
           },
-          [&](const ui::EvaluateModel&) { post_model_job("evaluating", [this] { evaluate(); }); },
-          [&](const ui::UseDemoModel&) {
-            post_model_job("building the demo model", [this] { make_demo_model(); });
+          [&](const ui::EvaluateModel&) {
+            post_model_job("evaluating", "the table stays the last evaluation's",
+                           [this](std::stop_token stop) { evaluate(stop); });
           },
+          [&](const ui::UseDemoModel&) { post_demo_model(); },
           [&](const ui::SetLive& c) {
             std::lock_guard lock(mutex_);
             live_ = c.on;

@@ -51,7 +51,7 @@ audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
 
 LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
                                     const std::filesystem::path& model_dir,
-                                    const std::set<std::string>& left_out) {
+                                    const std::set<std::string>& left_out, std::stop_token stop) {
   std::filesystem::create_directories(model_dir);
   audio::Corpus corpus = audio::open_corpus(corpus_dir);
   const size_t all = corpus.takes.size();
@@ -75,7 +75,7 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
     }
     if (!current) {
       // Each model its own features: the causal one's F0 window is another.
-      const std::vector<audio::TakeData> takes = audio::load_corpus(corpus, s.features);
+      const std::vector<audio::TakeData> takes = audio::load_corpus(corpus, s.features, stop);
       std::vector<audio::TrainingTake> train;
       for (const auto& t : takes) train.push_back({t.features, t.targets});
       model = audio::train_model(train, s, takes.front().feature_names, takes.front().param_names);
@@ -96,7 +96,7 @@ LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus_dir,
   return out;
 }
 
-std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir) {
+std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir, std::stop_token stop) {
   const auto stamp = dir / "made_by.txt";
   const std::string made_by = "speechface demo corpus " + std::to_string(kDemoCorpusVersion);
   std::string found;
@@ -105,6 +105,7 @@ std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir) {
     std::filesystem::remove_all(dir);  // an older speaker's takes: none of them stay
     audio::DemoCorpusOptions o;
     o.sentences = capture::read_sentence_script(asset_path("scripts/paper_timit5.txt"));
+    o.stop = stop;
     audio::write_demo_corpus(dir, o);
     std::ofstream(stamp) << made_by << '\n';
   }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <set>
+#include <stop_token>
 #include <string>
 
 #include "audio/corpus.h"
@@ -19,10 +20,13 @@ struct LipSyncModels {
   std::string summary;
 };
 
-// Takes whose id is in `left_out` are not trained on. Throws when none is left.
+// Takes whose id is in `left_out` are not trained on. Throws when none is left,
+// and capture::Stopped at its next step once `stop` is asked (a model saved
+// before that is made again next time).
 LipSyncModels train_lip_sync_models(const std::filesystem::path& corpus,
                                     const std::filesystem::path& model_dir,
-                                    const std::set<std::string>& left_out = {});
+                                    const std::set<std::string>& left_out = {},
+                                    std::stop_token stop = {});
 
 // The corpus without the takes left out; throws, saying what to do, when none
 // is left, and with `named` (ids the user typed) when one is no take of it.
@@ -31,7 +35,9 @@ audio::Corpus open_chosen_corpus(const std::filesystem::path& dir,
 
 // The demo corpus of the simulated speaker, made in `dir` (a cache: its old
 // contents go) when missing or made by another version of the speaker.
-std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir);
+// Stopped (`stop`), it is made again next time.
+std::filesystem::path ensure_demo_corpus(const std::filesystem::path& dir,
+                                         std::stop_token stop = {});
 
 // Raise when the simulated speaker or the demo corpus it makes changes, so
 // that corpora cached by an older speechface are made again.

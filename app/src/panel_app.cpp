@@ -107,6 +107,8 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
   j["calibration"] = s.calibration_summary;
   j["job"] = s.job;
   j["model_job"] = s.model_job;
+  j["model_job_stopping"] = s.model_job_stopping;
+  j["model_log"] = s.job_log;  // the Model tab's last line
   j["message"] = s.message;
   j["cameras"] = nlohmann::json::array();
   for (const auto& c : s.cameras)
@@ -257,12 +259,13 @@ int run_panel(const PanelAppOptions& o) {
     if (!live) window.pace();
   }
   // The window goes at once. A take being recorded is finished, and the
-  // model's job stops at its next step (tracking: after the take it is on),
-  // as the session closes.
+  // model's job stops at its next step, as the session closes.
   window.hide();
   session.snapshot(snap);
-  for (const std::string& job : {snap.job, snap.model_job})
-    if (!job.empty()) std::fprintf(stderr, "speechface: closing: finishing %s\n", job.c_str());
+  if (!snap.job.empty())
+    std::fprintf(stderr, "speechface: closing: finishing %s\n", snap.job.c_str());
+  if (!snap.model_job.empty())
+    std::fprintf(stderr, "speechface: closing: stopping %s\n", snap.model_job.c_str());
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include "audio/sound_file.h"
 #include "audio/trajectory.h"
 #include "capture/csv.h"
+#include "capture/stop.h"
 
 namespace speechface::audio {
 
@@ -86,10 +87,12 @@ TakeData load_take(const CorpusTake& take, FeatureExtractor& extractor) {
   return d;
 }
 
-std::vector<TakeData> load_corpus(const Corpus& corpus, const FeatureOptions& options) {
+std::vector<TakeData> load_corpus(const Corpus& corpus, const FeatureOptions& options,
+                                  std::stop_token stop) {
   FeatureExtractor extractor(options);
   std::vector<TakeData> takes;
   for (const CorpusTake& t : corpus.takes) {
+    capture::stop_if_asked(stop, "before the features of take ", t.id);
     takes.push_back(load_take(t, extractor));
     if (takes.back().param_names != takes.front().param_names) {
       throw std::runtime_error(t.trajectory_path.string() +

@@ -3,10 +3,12 @@
 #include <set>
 #include <stdexcept>
 
+#include "capture/stop.h"
+
 namespace speechface::audio {
 
 Evaluation cross_validate_by_repetition(const std::vector<TakeData>& takes,
-                                        const ModelSettings& settings) {
+                                        const ModelSettings& settings, std::stop_token stop) {
   if (takes.empty()) throw std::invalid_argument("evaluation: the corpus holds no takes");
   std::set<int> repetitions;
   for (const auto& t : takes) repetitions.insert(t.repetition);
@@ -21,6 +23,7 @@ Evaluation cross_validate_by_repetition(const std::vector<TakeData>& takes,
   ev.param_names = takes.front().param_names;
   Matrix all_pred, all_truth;
   for (int held_out : repetitions) {
+    capture::stop_if_asked(stop, "before holding out repetition ", std::to_string(held_out));
     std::vector<TrainingTake> train;
     for (const auto& t : takes) {
       if (t.repetition != held_out) train.push_back({t.features, t.targets});

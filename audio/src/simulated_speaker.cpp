@@ -7,6 +7,7 @@
 #include "audio/corpus.h"
 #include "audio/sound_file.h"
 #include "audio/trajectory.h"
+#include "capture/stop.h"
 
 namespace speechface::audio {
 
@@ -51,6 +52,7 @@ void write_demo_corpus(const std::filesystem::path& dir, const DemoCorpusOptions
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), order_rng);  // §4: random order each repetition
     for (size_t i : order) {
+      capture::stop_if_asked(options.stop, "while making the demo corpus");
       SpeakerStyle style = repetition_style(r, options.seed);
       style.seed += static_cast<unsigned>(i);
       const SimulatedTake take = simulate_take(sentences[i], style);

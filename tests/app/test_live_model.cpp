@@ -120,11 +120,12 @@ TEST(LiveModel, TakesLeftOutAreNeitherTrainedOnNorEvaluated) {
   EXPECT_EQ(test::read_text(o.session_dir / "left_out_takes.txt").find("_r"), std::string::npos);
 }
 
-// Closing the panel while takes are being tracked stops after the take being
-// tracked: the window does not wait for all of them. Those tracked stay so,
-// and Track takes goes on with the rest next time.
-TEST(LiveModel, ClosingWhileTrackingStopsAfterTheTakeBeingTracked) {
-  const app::LiveOptions o = test::quiet_simulated_rig("live-close-tracking");
+// Takes being tracked stop at once, mid-take, when the operator presses Stop
+// or closes the panel: neither waits for all of them. Those tracked before stay
+// so, the take it was on is not half-written into the corpus, and Track takes
+// goes on with the rest next time.
+TEST(LiveModel, TrackingStopsMidTakeOnStopAndOnClosing) {
+  const app::LiveOptions o = test::quiet_simulated_rig("live-stop-tracking");
   {
     app::LiveSession session(o);
     session.handle(ui::StartRecording{});
@@ -148,19 +149,33 @@ TEST(LiveModel, ClosingWhileTrackingStopsAfterTheTakeBeingTracked) {
                                    (e.path().filename().string() + ".csv"));
     return n;
   };
-  const std::string second = "(2 of " + std::to_string(kTakes) + ")";
+  const auto tracking = [&](int k) {
+    return [k](const ui::PanelSnapshot& s) {
+      return s.job_log.find("(" + std::to_string(k) + " of ") != std::string::npos;
+    };
+  };
   {
     app::LiveSession session(o);
     session.handle(ui::TrackTakes{});
-    const ui::PanelSnapshot snap = test::wait_for(
-        session,
-        [&](const ui::PanelSnapshot& s) { return s.job_log.find(second) != std::string::npos; },
-        120s);
-    ASSERT_NE(snap.job_log.find(second), std::string::npos) << snap.job_log;
-  }  // closed while the second take is being tracked
-  const int after_closing = tracked();
-  EXPECT_GE(after_closing, 1);
-  ASSERT_LE(after_closing, 3) << "closing waited for more takes than the one being tracked";
+    ui::PanelSnapshot snap = test::wait_for(session, tracking(2), 120s);
+    ASSERT_TRUE(tracking(2)(snap)) << snap.job_log;
+    session.handle(ui::StopModelJob{});  // while the second take is being tracked
+    snap = test::wait_for(session, idle, 60s);
+    ASSERT_TRUE(idle(snap)) << "still " << snap.model_job;
+    EXPECT_EQ(snap.job_log.find("tracking takes: stopped while tracking take "), 0u)
+        << snap.job_log;
+    EXPECT_NE(snap.job_log.find("Track takes does the rest"), std::string::npos) << snap.job_log;
+    EXPECT_EQ(tracked(), 1) << "Stop waited for the take being tracked";
+    int listed = 0;
+    for (const auto& t : snap.takes) listed += t.tracked;
+    EXPECT_EQ(listed, 1);  // the take list says so too
+
+    session.handle(ui::TrackTakes{});
+    snap = test::wait_for(session, tracking(2), 120s);  // the second of the seven left
+    ASSERT_TRUE(tracking(2)(snap)) << snap.job_log;
+    EXPECT_NE(snap.job_log.find(" of 7)"), std::string::npos) << snap.job_log;
+  }  // closed while the third take in all is being tracked
+  EXPECT_EQ(tracked(), 2) << "closing waited for the take being tracked";
   {
     app::LiveSession session(o);
     session.handle(ui::TrackTakes{});
@@ -168,10 +183,61 @@ TEST(LiveModel, ClosingWhileTrackingStopsAfterTheTakeBeingTracked) {
         session,
         [](const ui::PanelSnapshot& s) { return idle(s) && s.job_log.rfind("tracked ", 0) == 0; },
         300s);
-    EXPECT_EQ(snap.job_log.find("tracked " + std::to_string(kTakes - after_closing) + " takes"), 0u)
+    EXPECT_EQ(snap.job_log.find("tracked " + std::to_string(kTakes - 2) + " takes"), 0u)
         << snap.job_log;
     EXPECT_EQ(tracked(), kTakes);
   }
+}
+
+// Stop during an evaluation leaves the table as the last evaluation made it,
+// and during training the live lip-sync keeps its model; both run again whole.
+TEST(LiveModel, StoppedEvaluatingAndTrainingKeepWhatTheyHad) {
+  app::LiveOptions o = test::quiet_simulated_rig("live-stop-model");
+  test::SyntheticCorpusOptions corpus;  // 3 sentences x 3 repetitions
+  corpus.seconds = 2;
+  test::write_synthetic_corpus(o.session_dir / "corpus", corpus);
+  app::LiveSession session(o);
+  session.handle(ui::EvaluateModel{});  // after the demo model
+  ui::PanelSnapshot snap = test::wait_for(
+      session, [](const ui::PanelSnapshot& s) { return !s.scores.empty() && idle(s); }, 600s);
+  ASSERT_FALSE(snap.scores.empty()) << snap.job_log;
+  const std::string evaluated = snap.job_log, demo_model = snap.model_summary;
+  const double rho = snap.scores.back().rho;
+  ASSERT_EQ(demo_model.rfind("demo model: ", 0), 0u) << demo_model;
+
+  // Takes long enough to stop in: 3 sentences x 5 repetitions of a minute.
+  // Training on them takes 2 s here (evaluating 30), so Stop, pressed as soon
+  // as the job shows, finds it running.
+  corpus.seconds = 60;
+  corpus.repetitions = 5;
+  test::write_synthetic_corpus(o.session_dir / "corpus", corpus);
+  for (const bool training : {false, true}) {
+    SCOPED_TRACE(training ? "training" : "evaluating");
+    session.handle(training ? ui::PanelCommand{ui::TrainModel{}}
+                            : ui::PanelCommand{ui::EvaluateModel{}});
+    snap = test::wait_for(
+        session, [](const ui::PanelSnapshot& s) { return !idle(s); }, 60s);
+    ASSERT_FALSE(idle(snap));
+    session.handle(ui::StopModelJob{});
+    snap = test::wait_for(
+        session, [](const ui::PanelSnapshot& s) { return s.model_job_stopping || idle(s); }, 5s);
+    EXPECT_TRUE(snap.model_job_stopping || idle(snap));  // the tab says it is stopping
+    snap = test::wait_for(session, idle, 60s);
+    ASSERT_TRUE(idle(snap)) << "still " << snap.model_job;
+    EXPECT_EQ(snap.job_log.find(training ? "training: stopped " : "evaluating: stopped "), 0u)
+        << snap.job_log;
+    EXPECT_EQ(snap.model_summary, demo_model);
+    ASSERT_FALSE(snap.scores.empty());
+    EXPECT_EQ(snap.scores.back().rho, rho);  // the last evaluation's, not a part of a new one
+  }
+  session.handle(ui::TrainModel{});
+  snap = test::wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) {
+        return idle(s) && s.model_summary.rfind("model: ", 0) == 0;
+      },
+      300s);
+  EXPECT_EQ(snap.model_summary.find("model: 15 takes"), 0u) << snap.model_summary << snap.job_log;
 }
 
 }  // namespace

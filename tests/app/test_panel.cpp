@@ -672,7 +672,7 @@ TEST(Panel, PresentShowsTheFaceAloneAndEscBringsThePanelBack) {
   EXPECT_FALSE(d["controls"].contains("mic level")) << d["controls"];
 }
 
-TEST(Panel, RKeyRecordsATakeThatTheModelTabCanLeaveOut) {
+TEST(Panel, RKeyRecordsATakeThatTheModelTabCanLeaveOutAndStopStopsAnEvaluation) {
   REQUIRE_XDOTOOL_ON_PANEL();
   const auto dir = test::fresh_temp_dir("panel-record");
   const auto state = dir / "state.json";
@@ -729,6 +729,17 @@ TEST(Panel, RKeyRecordsATakeThatTheModelTabCanLeaveOut) {
   EXPECT_FALSE(s["takes"][0]["chosen"].get<bool>());
   const std::string listed = test::read_text(dir / "session" / "left_out_takes.txt");
   EXPECT_NE(listed.find("\n" + id + "\n"), std::string::npos) << listed;
+  // Evaluate (the demo corpus: the session has no takes tracked), and Stop stops it.
+  click_control(state, win, "Evaluate");
+  s = wait_for_state(
+      state, [](const json& j) { return j["model_job"] == "evaluating"; }, 60s);
+  ASSERT_EQ(s["model_job"], "evaluating") << s["model_log"];
+  click_control(state, win, "stop model job");
+  s = wait_for_state(
+      state, [](const json& j) { return j["model_job"] == ""; }, 30s);
+  EXPECT_EQ(s["model_job"], "");
+  EXPECT_EQ(s["model_log"].get<std::string>().rfind("evaluating: stopped ", 0), 0u)
+      << s["model_log"];
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0);
 }

@@ -180,13 +180,25 @@ void draw_model(const PanelSnapshot& s, Controls& controls, std::vector<PanelCom
   const bool busy = !s.model_job.empty();
   ImGui::BeginDisabled(busy);
   if (ImGui::Button("Track takes")) out.push_back(TrackTakes{});
+  mark_control(controls, "Track takes");
   ImGui::SameLine();
   if (ImGui::Button("Train")) out.push_back(TrainModel{});
+  mark_control(controls, "Train");
   ImGui::SameLine();
   if (ImGui::Button("Evaluate")) out.push_back(EvaluateModel{});
+  mark_control(controls, "Evaluate");
   if (ImGui::Button("Use the built-in demo model")) out.push_back(UseDemoModel{});
   ImGui::EndDisabled();
-  if (busy) ImGui::TextColored({1, 0.85f, 0.4f, 1}, "working: %s", s.model_job.c_str());
+  if (busy) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextColored({1, 0.85f, 0.4f, 1}, "%s: %s", s.model_job_stopping ? "stopping" : "working",
+                       s.model_job.c_str());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(s.model_job_stopping);
+    if (ImGui::Button("Stop")) out.push_back(StopModelJob{});
+    mark_control(controls, "stop model job");
+    ImGui::EndDisabled();
+  }
   if (!s.job_log.empty()) ImGui::TextWrapped("%s", s.job_log.c_str());
   if (!s.scores.empty()) {
     ImGui::Separator();

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "capture/stop.h"
 #include "vision/face_reconstruction.h"
 
 namespace speechface::vision {
@@ -48,6 +49,7 @@ TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
   bool placed = false;
   std::vector<MarkerState> prev_state[2];
   for (const capture::SlotRecord& slot : take.slots()) {
+    capture::stop_if_asked(options.stop, "while tracking take ", id);
     bool in_slot[2] = {false, false};
     for (int c = 0; c < 2; ++c) {
       // Advance this camera's frames to the slot's sequence (skipping frames whose pixels were not

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <filesystem>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -52,8 +53,10 @@ struct TakeData {
 inline constexpr double kMaxLengthMismatchBlocks = 2.0;
 
 TakeData load_take(const CorpusTake& take, FeatureExtractor& extractor);
-// Every take, with the same parameter names checked across takes.
-std::vector<TakeData> load_corpus(const Corpus& corpus, const FeatureOptions& options);
+// Every take, with the same parameter names checked across takes. Throws
+// capture::Stopped, between takes, once `stop` is asked.
+std::vector<TakeData> load_corpus(const Corpus& corpus, const FeatureOptions& options,
+                                  std::stop_token stop = {});
 
 // Writes takes.csv for a corpus directory (the take files are written by the caller).
 void write_takes_csv(const std::filesystem::path& dir, const std::vector<CorpusTake>& takes);

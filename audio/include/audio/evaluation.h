@@ -6,6 +6,7 @@
 // every take is tested once).
 #pragma once
 
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,9 @@ struct Evaluation {
   std::vector<TakePrediction> takes;
 };
 
-// Throws when fewer than two distinct repetitions exist.
+// Throws when fewer than two distinct repetitions exist; throws
+// capture::Stopped, between folds, once `stop` is asked.
 Evaluation cross_validate_by_repetition(const std::vector<TakeData>& takes,
-                                        const ModelSettings& settings);
+                                        const ModelSettings& settings, std::stop_token stop = {});
 
 }  // namespace speechface::audio

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct SpeakerStyle {
   SynthesisOptions voice;
   double target_variation = 0.08;  // repetitions differ as a real speaker's do
   unsigned seed = 1;
+  std::stop_token stop;  // asked: throws capture::Stopped between takes, takes.csv unwritten
 };
 
 // One sentence: audio at 16 kHz and v1..v4 at 60 Hz over its whole length.
@@ -44,6 +46,7 @@ struct DemoCorpusOptions {
   std::vector<std::string> sentences;  // the script (assets/scripts/paper_timit5.txt: Table 1)
   int repetitions = 5;                 // §4: five repetitions
   unsigned seed = 1;
+  std::stop_token stop;  // asked: throws capture::Stopped between takes, takes.csv unwritten
 };
 
 // Writes a corpus (corpus.h format): every sentence once per repetition, in a

@@ -114,9 +114,10 @@ struct PanelSnapshot {
   // The session's job running now (recording a take, calibrating...), or "".
   std::string job;
   // Model
-  std::string model_job;          // the model's job running now (training...), or ""
-  std::string job_log;            // the model's jobs' progress
-  std::vector<ScoreLine> scores;  // Table 2; the last row is the mean
+  std::string model_job;            // the model's job running now (training...), or ""
+  bool model_job_stopping = false;  // Stop was pressed: it stops at its next step
+  std::string job_log;              // the model's jobs' progress
+  std::vector<ScoreLine> scores;    // Table 2; the last row is the mean
   std::vector<float> plot_true[4], plot_pred[4];
   std::string model_summary;
   // Live lip-sync
@@ -181,6 +182,7 @@ struct TrackTakes {};
 struct TrainModel {};
 struct EvaluateModel {};
 struct UseDemoModel {};
+struct StopModelJob {};  // the running one stops at its next step
 struct SetLive {
   bool on;
 };
@@ -217,8 +219,8 @@ using PanelCommand =
     std::variant<PlaceMarker, HoldPictures, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral,
                  StartRecording, StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair,
                  RunCalibration, UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel,
-                 EvaluateModel, UseDemoModel, SetLive, SetCausal, SetAudioOut, OrbitFace,
-                 RescanDevices, SetExposureGain, UseDevices, SetDevicesRunning, ChooseTakes,
-                 SetFullscreen>;
+                 EvaluateModel, UseDemoModel, StopModelJob, SetLive, SetCausal, SetAudioOut,
+                 OrbitFace, RescanDevices, SetExposureGain, UseDevices, SetDevicesRunning,
+                 ChooseTakes, SetFullscreen>;
 
 }  // namespace speechface::ui

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <stop_token>
 #include <string>
 
 #include "capture/take.h"
@@ -24,6 +25,8 @@ struct TakeTrackingOptions {
   TrackerOptions tracker;
   size_t neutral_frames = 30;  // §4: each take starts from the neutral face; 0.5 s at 60 fps
   bool keep_markers_in_head = false;  // fill TakeTrackingSummary::markers_in_head
+  // Asked: throws capture::Stopped at the next frame pair, <id>.csv unwritten.
+  std::stop_token stop;
 };
 
 struct TakeTrackingSummary {
