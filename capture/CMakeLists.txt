@@ -17,6 +17,7 @@ add_module(capture
     src/csv.cpp
     src/device_clock.cpp
     src/frame.cpp
+    src/line_file.cpp
     src/replay_camera.cpp
     src/sentence_script.cpp
     src/slot_assembler.cpp

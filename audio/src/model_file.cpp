@@ -4,10 +4,12 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <type_traits>
 
 namespace speechface::audio {
@@ -184,7 +186,10 @@ void save_model(const Model& model, const std::filesystem::path& path) {
   const std::string& body = payload.bytes();
   const auto crc = static_cast<uint32_t>(
       crc32(0L, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  // Written whole, then renamed: a model file that is there is complete, and
+  // one that fails leaves the one before.
+  const auto part = std::filesystem::path(path).concat(".part");
+  std::ofstream out(part, std::ios::binary | std::ios::trunc);
   if (!out) throw std::runtime_error(path.string() + ": cannot create the model file");
   out.write(kMagic, sizeof kMagic);
   file.put<uint32_t>(kModelFormatVersion);
@@ -193,8 +198,12 @@ void save_model(const Model& model, const std::filesystem::path& path) {
   out.write(body.data(), static_cast<std::streamsize>(body.size()));
   out.write(reinterpret_cast<const char*>(&crc), sizeof crc);
   out.close();
-  if (!out)
+  if (!out) {
+    std::error_code ignored;
+    std::filesystem::remove(part, ignored);
     throw std::runtime_error(path.string() + ": writing the model failed; is the disk full?");
+  }
+  std::filesystem::rename(part, path);
 }
 
 Model load_model(const std::filesystem::path& path) {

@@ -9,57 +9,19 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "capture/line_file.h"
 #include "capture/take.h"
 #include "take_json.h"
 #include "video_file.h"
 
 namespace speechface::capture {
-namespace {
-
-// An append-only CSV file that reports write errors with the file's name.
-class IndexFile {
- public:
-  IndexFile(const std::filesystem::path& path, const char* header) : path_(path) {
-    f_ = std::fopen(path.c_str(), "w");
-    if (!f_)
-      throw std::runtime_error(path.string() + ": cannot create (" + std::strerror(errno) + ")");
-    line("%s", header);
-  }
-  ~IndexFile() {
-    if (f_) std::fclose(f_);
-  }
-  template <typename... A>
-  void line(const char* fmt, A... args) {
-    if (std::fprintf(f_, fmt, args...) < 0 || std::fputc('\n', f_) == EOF) fail();
-  }
-  void flush() {
-    if (std::fflush(f_) != 0) fail();
-  }
-  void close() {
-    if (!f_) return;
-    const int r = std::fclose(f_);
-    f_ = nullptr;
-    if (r != 0) fail();
-  }
-
- private:
-  [[noreturn]] void fail() {
-    const int e = errno;
-    throw std::runtime_error(path_.string() + ": writing failed (" + std::strerror(e) + ")" +
-                             (e == ENOSPC ? "; the disk is full" : ""));
-  }
-  std::filesystem::path path_;
-  std::FILE* f_ = nullptr;
-};
-
-}  // namespace
 
 struct TakeWriter::Impl {
   std::filesystem::path dir;
   TakeInfo info;
   std::vector<std::unique_ptr<detail::VideoWriter>> videos;
   std::mutex index_mutex;  // frames.csv is shared by the cameras' writers
-  std::unique_ptr<IndexFile> frames, chunks, slots, gaps;
+  std::unique_ptr<LineFile> frames, chunks, slots, gaps;
   SNDFILE* wav = nullptr;
   int64_t wav_samples = 0;
   bool finished = false;
@@ -82,14 +44,14 @@ TakeWriter::TakeWriter(const std::filesystem::path& dir, const TakeInfo& info)
         dir / ("cam" + std::to_string(c) + ".mkv"), cam.width, cam.height, cam.format,
         static_cast<int>(std::lround(cam.fps)), detail::parse_video_codec(info.video_codec)));
   }
-  s.frames = std::make_unique<IndexFile>(
+  s.frames = std::make_unique<LineFile>(
       dir / "frames.csv", "camera,sequence,t_ns,device_t_ns,status,video_index,crc32");
   s.chunks =
-      std::make_unique<IndexFile>(dir / "audio_chunks.csv", "first_sample,t_ns,count,wav_offset");
+      std::make_unique<LineFile>(dir / "audio_chunks.csv", "first_sample,t_ns,count,wav_offset");
   s.slots =
-      std::make_unique<IndexFile>(dir / "slots.csv", "slot,t_ns,seq0,seq1,audio_first,audio_count");
+      std::make_unique<LineFile>(dir / "slots.csv", "slot,t_ns,seq0,seq1,audio_first,audio_count");
   s.gaps =
-      std::make_unique<IndexFile>(dir / "gaps.csv", "kind,device,from_t_ns,to_t_ns,count,reason");
+      std::make_unique<LineFile>(dir / "gaps.csv", "kind,device,from_t_ns,to_t_ns,count,reason");
   SF_INFO sf{};
   sf.samplerate = info.microphone.sample_rate_hz;
   sf.channels = 1;
@@ -200,7 +162,7 @@ void TakeWriter::finish(const std::string& status, const std::vector<DeviceCount
     if (r != 0) throw std::runtime_error((s.dir / "audio.wav").string() + ": closing failed");
   });
   attempt([&] {
-    IndexFile f(s.dir / "counters.csv", "device,name,value");
+    LineFile f(s.dir / "counters.csv", "device,name,value");
     for (const auto& c : counters) {
       f.line("%s,%s,%llu", c.device.c_str(), c.name.c_str(),
              static_cast<unsigned long long>(c.value));

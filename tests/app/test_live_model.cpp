@@ -166,6 +166,13 @@ TEST(LiveModel, TrackingStopsMidTakeOnStopAndOnClosing) {
         << snap.job_log;
     EXPECT_NE(snap.job_log.find("Track takes does the rest"), std::string::npos) << snap.job_log;
     EXPECT_EQ(tracked(), 1) << "Stop waited for the take being tracked";
+    // Of the take it was on, nothing is in the corpus: no markers, no part of a file.
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(o.session_dir / "corpus"))
+      files += e.path().filename().string().find("_copy") != std::string::npos ||
+               e.path().extension() == ".part";
+    EXPECT_EQ(files, 0);  // the first tracked is the take copied, whose id sorts first
+
     int listed = 0;
     for (const auto& t : snap.takes) listed += t.tracked;
     EXPECT_EQ(listed, 1);  // the take list says so too

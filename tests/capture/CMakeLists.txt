@@ -1,5 +1,5 @@
 speechface_test(capture_tests
-  SOURCES test_csv.cpp test_device_clock.cpp test_ring.cpp test_take.cpp
+  SOURCES test_csv.cpp test_device_clock.cpp test_line_file.cpp test_ring.cpp test_take.cpp
   LIBS speechface::capture)
 
 # Devices through the whole session (links the application library).

@@ -1,25 +1,12 @@
 #include "vision/take_tracking.h"
 
-#include <cstdio>
 #include <stdexcept>
 
+#include "capture/line_file.h"
 #include "capture/stop.h"
 #include "vision/face_reconstruction.h"
 
 namespace speechface::vision {
-namespace {
-
-struct File {
-  std::FILE* f;
-  explicit File(const std::filesystem::path& p) : f(std::fopen(p.c_str(), "w")) {
-    if (!f) throw std::runtime_error(p.string() + ": cannot create");
-  }
-  ~File() {
-    if (f) std::fclose(f);
-  }
-};
-
-}  // namespace
 
 TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
                                const StereoCalibration& calibration, const MarkerInit& init,
@@ -38,9 +25,12 @@ TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
   const int64_t wav_first =
       take.audio_chunks().empty() ? 0 : take.audio_chunks().front().first_sample;
 
-  File f2d(out_dir / (id + "_markers2d.csv")), f3d(out_dir / (id + "_markers3d.csv"));
-  std::fprintf(f2d.f, "frame,t_s,camera,marker,x_px,y_px,confidence,state\n");
-  std::fprintf(f3d.f, "frame,t_s,marker,x_mm,y_mm,z_mm,residual_px,view\n");
+  // Each file whole or not at all: a take stopped or failed leaves none of its files.
+  using capture::LineFile;
+  LineFile f2d(out_dir / (id + "_markers2d.csv"),
+               "frame,t_s,camera,marker,x_px,y_px,confidence,state", LineFile::Mode::kWhole);
+  LineFile f3d(out_dir / (id + "_markers3d.csv"),
+               "frame,t_s,marker,x_mm,y_mm,z_mm,residual_px,view", LineFile::Mode::kWhole);
   std::vector<std::pair<double, LipParameters>> lips;
   TakeTrackingSummary summary;
   capture::FrameRecord rec[2];
@@ -80,9 +70,9 @@ TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
     for (int c = 0; c < 2; ++c) {
       const auto& obs = trackers[c].observations();
       for (size_t m = 0; m < set.size(); ++m) {
-        std::fprintf(f2d.f, "%lld,%.6f,%d,%s,%.3f,%.3f,%.4f,%s\n", static_cast<long long>(frame),
-                     t_s, c, set[m].fdp.c_str(), obs[m].px.x, obs[m].px.y, obs[m].confidence,
-                     to_string(obs[m].state));
+        f2d.line("%lld,%.6f,%d,%s,%.3f,%.3f,%.4f,%s", static_cast<long long>(frame), t_s, c,
+                 set[m].fdp.c_str(), obs[m].px.x, obs[m].px.y, obs[m].confidence,
+                 to_string(obs[m].state));
         if (obs[m].state == MarkerState::kLost && prev_state[c][m] == MarkerState::kTracking) {
           summary.lost.push_back(set[m].fdp + " (" + set[m].prompt + ") lost in camera " +
                                  std::to_string(c) + " at frame " + std::to_string(frame));
@@ -102,8 +92,8 @@ TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
     for (size_t m = 0; m < set.size(); ++m) {
       if (r.view[m] != MarkerView::kBoth) continue;
       const Vec3& p = r.markers_in_cam[m];
-      std::fprintf(f3d.f, "%lld,%.6f,%s,%.3f,%.3f,%.3f,%.3f,%s\n", static_cast<long long>(frame),
-                   t_s, set[m].fdp.c_str(), p.x, p.y, p.z, r.residual_px[m], to_string(r.view[m]));
+      f3d.line("%lld,%.6f,%s,%.3f,%.3f,%.3f,%.3f,%s", static_cast<long long>(frame), t_s,
+               set[m].fdp.c_str(), p.x, p.y, p.z, r.residual_px[m], to_string(r.view[m]));
     }
     if (r.lips_mm) lips.emplace_back(t_s, *r.lips_mm);
     if (options.keep_markers_in_head) {
@@ -120,12 +110,14 @@ TakeTrackingSummary track_take(capture::TakeReader& take, const MarkerSet& set,
   if (!neutral)
     throw std::runtime_error(
         "no frame of the take shows the lip, nose and chin markers in both cameras");
-  File traj(out_dir / (id + ".csv"));
-  std::fprintf(traj.f, "t_s,v1,v2,v3,v4\n");
+  f2d.close();
+  f3d.close();
+  LineFile traj(out_dir / (id + ".csv"), "t_s,v1,v2,v3,v4", LineFile::Mode::kWhole);
   for (const auto& [t, l] : lips) {
-    std::fprintf(traj.f, "%.6f,%.4f,%.4f,%.4f,%.4f\n", t, l[0] - (*neutral)[0],
-                 l[1] - (*neutral)[1], l[2] - (*neutral)[2], l[3] - (*neutral)[3]);
+    traj.line("%.6f,%.4f,%.4f,%.4f,%.4f", t, l[0] - (*neutral)[0], l[1] - (*neutral)[1],
+              l[2] - (*neutral)[2], l[3] - (*neutral)[3]);
   }
+  traj.close();  // last: a take with its <id>.csv is tracked
   summary.frames_with_lips = lips.size();
   return summary;
 }
