@@ -14,6 +14,7 @@ add_module(audio
     src/delay_line.cpp
     src/evaluation.cpp
     src/features.cpp
+    src/level_meter.cpp
     src/fft.cpp
     src/lpc.cpp
     src/metrics.cpp

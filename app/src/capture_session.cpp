@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "audio/level_meter.h"
 #include "background_thread.h"
 #include "thread_name.h"
 
@@ -150,6 +151,7 @@ void CaptureSession::sync_loop() {
   o.sample_rate_hz = microphone_ ? microphone_->description().sample_rate_hz : 16000;
   o.has_microphone = microphone_ != nullptr;
   capture::SlotAssembler assembler(o);
+  audio::LevelMeter meter;  // the Devices tab's and the presenter's microphone level
   std::vector<capture::Gap> gaps;
   capture::AvSlot* open = nullptr;
   bool ended[2] = {cameras_.size() < 1, cameras_.size() < 2};
@@ -213,13 +215,7 @@ void CaptureSession::sync_loop() {
       busy = true;
     }
     if (step == capture::SlotAssembler::Step::kSlot) {
-      // Audio level of the slot, for the meter.
-      double sum = 0;
-      for (int16_t s : open->audio) sum += static_cast<double>(s) * s;
-      const double rms = open->audio.empty()
-                             ? 0
-                             : std::sqrt(sum / static_cast<double>(open->audio.size())) / 32768.0;
-      level_db_ = 20.0 * std::log10(rms + 1e-6);
+      level_db_ = meter.add(open->audio, o.sample_rate_hz);
       drift_ppm_ = assembler.drift_ppm();
       ring_->end_write();
       open = nullptr;

@@ -51,7 +51,7 @@ struct SessionStatus {
   DeviceStatus microphone;
   int64_t slots = 0;
   double audio_drift_ppm = 0;
-  double audio_level_db = -120;  // RMS of the newest slot's audio
+  double audio_level_db = -120;  // the microphone's level (audio/level_meter.h)
   bool recording = false;
   std::string recording_dir;
   int64_t recorded_slots = 0;

@@ -10,6 +10,7 @@ speechface_test(audio_tests
     test_bark_features.cpp
     test_block_grid.cpp
     test_corpus.cpp
+    test_level_meter.cpp
     test_model_file.cpp
     test_pitch.cpp
     test_predictor.cpp
