@@ -22,6 +22,7 @@ add_library(speechface_app STATIC
   src/device_discovery.cpp
   src/devices.cpp
   src/take_report.cpp
+  src/take_start_markers.cpp
   src/cmd_demo_corpus.cpp
   src/cmd_evaluate.cpp
   src/cmd_import_mocha.cpp

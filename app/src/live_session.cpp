@@ -202,7 +202,15 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
     }
     const bool fresh = held < 0;  // a new slot: tracked and shown
     if (fresh) {
-      if (!capture->ring().read_latest(slot) || slot.index == last) {
+      int64_t wanted = -1;  // a take starting: every slot in order, to its first pair
+      {
+        std::lock_guard lock(mutex_);
+        wanted = take_start_.next_wanted();
+      }
+      capture::AvRing::Reader at{wanted, 0};
+      const bool got =
+          wanted >= 0 ? capture->ring().read(at, slot) : capture->ring().read_latest(slot);
+      if (!got || slot.index == last) {
         std::this_thread::sleep_for(2ms);
         continue;
       }
@@ -333,6 +341,10 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
 void LiveSession::track(const capture::AvSlot& slot) {
   tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
                   slot.has_frame[1] ? &slot.frames[1].image : nullptr);
+  const std::vector<vision::MarkerObservation> views[2] = {tracker_->observations(0),
+                                                           tracker_->observations(1)};
+  std::lock_guard lock(mutex_);
+  take_start_.tracked(slot.index, views, slot.has_frame[0] && slot.has_frame[1]);
 }
 
 void LiveSession::catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot,

@@ -31,6 +31,7 @@
 #include "device_discovery.h"
 #include "devices.h"
 #include "job_queue.h"
+#include "take_start_markers.h"
 #include "ui/panel_model.h"
 #include "vision/live_face_tracker.h"
 
@@ -79,7 +80,8 @@ class LiveSession {
 
  private:
   void vision_loop(std::shared_ptr<CaptureSession> capture);
-  // The markers in this slot's pictures (the vision worker's).
+  // The markers in this slot's pictures (the vision worker's), kept for the
+  // take being recorded when it starts there (take_start_).
   void track(const capture::AvSlot& slot);
   // After the pictures were held on slot `held`: tracks the slots since, into `slot`.
   void catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot, int64_t& last);
@@ -147,7 +149,7 @@ class LiveSession {
   // The first entry from `from` on (round the end) not recorded yet: `from`
   // itself when all are. mutex_ held.
   int next_unrecorded(int from) const;
-  void write_take_init(const std::filesystem::path& take);
+  bool write_take_init(const std::filesystem::path& take);
   // Where the simulated speaker's markers are in camera `camera`'s picture of
   // device time `device_t_ns`. The simulated rig only (devices_.rig).
   std::vector<vision::Vec2> simulated_marker_pixels(int camera, int64_t device_t_ns) const;
@@ -178,7 +180,9 @@ class LiveSession {
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];
   std::vector<vision::Vec2> truth_[2];  // the simulated rig's marker pixels in those pictures
-  std::map<int, std::set<int>> sim_cycles_used_;  // sentence → sayings recorded (simulated rig)
+  std::map<int, std::set<int>> sim_cycles_used_;
+  TakeStartMarkers take_start_;  // the markers on the first pair of the take being recorded  //
+                                 // sentence → sayings recorded (simulated rig)
   std::optional<vision::LipParameters> measured_;
   int next_marker_ = 0, next_camera_ = 0;  // the tracker's, for the panel
   bool markers_ready_ = false, neutral_captured_ = false;

@@ -46,11 +46,25 @@ std::filesystem::path LiveSession::next_take_dir(int sentence, int repetition) {
   return dir;
 }
 
-// The first frame's marker positions: the operator's live placement, or on the
-// simulated rig the rig's truth.
-void LiveSession::write_take_init(const std::filesystem::path& take) {
+// The first frame pair's marker positions, for tracking the take: where the
+// live tracker had the operator's markers on it (init.csv), and on the
+// simulated rig also where they really were (sim_init.csv). False when no
+// marker was placed then.
+bool LiveSession::write_take_init(const std::filesystem::path& take) {
+  std::optional<vision::MarkerInit> live;
+  {
+    std::lock_guard lock(mutex_);
+    live = take_start_.result();
+    take_start_.reset();
+  }
+  bool placed = false;
+  if (live) {
+    for (const auto& view : live->positions)
+      for (const auto& p : view) placed = placed || p.has_value();
+    if (placed) vision::write_marker_init(take / "init.csv", markers_, *live);
+  }
   capture::TakeReader reader(take);
-  if (reader.frames().empty()) return;
+  if (reader.frames().empty()) return placed;
   vision::MarkerInit init;
   if (devices_.rig) {
     for (int c = 0; c < 2; ++c) {
@@ -59,6 +73,7 @@ void LiveSession::write_take_init(const std::filesystem::path& take) {
     }
     vision::write_marker_init(take / "sim_init.csv", markers_, init);
   }
+  return placed;
 }
 
 // Devices do not change while it runs: StartRecording set scripted_recording_,
@@ -121,9 +136,21 @@ void LiveSession::record_take() {
         std::ceil(static_cast<double>(lead + static_cast<int64_t>(s.take.audio.size()) + tail) *
                   frame_rate / 16000.0));
   }
-  capture->start_recording(dir, info, max_slots);
   {
     std::lock_guard lock(mutex_);
+    take_start_.arm(capture->ring().written());  // the vision worker follows every slot from here
+  }
+  int64_t first = -1;
+  try {
+    first = capture->start_recording(dir, info, max_slots);
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    take_start_.reset();
+    throw;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    take_start_.began_at(first);
     recording_started_ = std::chrono::steady_clock::now();
     message_ = "recording " + dir.filename().string();
   }
@@ -137,11 +164,15 @@ void LiveSession::record_take() {
   }
   const std::string status = capture->stop_recording();
   calibration_.save(dir / "calibration.yml");
-  write_take_init(dir);
+  const bool placed = write_take_init(dir);
   refresh_takes();
   std::lock_guard lock(mutex_);
   scripted_recording_ = false;
   message_ = dir.filename().string() + ": " + status;
+  if (!placed && !devices_.rig)
+    message_ +=
+        "; no markers were placed as it began, so it cannot be tracked: place them "
+        "(Cameras) before the next take";
   if (status != "complete") {  // the prompt stays, to be recorded again
     message_ += "; Record to take it again, or > to go on";
     return;
@@ -246,6 +277,7 @@ void LiveSession::track_takes(std::stop_token stop) {
   const auto corpus = options_.session_dir / "corpus";
   vision::TakeTrackingOptions tracking;
   tracking.stop = stop;
+  std::vector<std::string> untracked;  // no marker positions for their first frame
   int n = 0;
   try {
     for (const auto& t : todo) {
@@ -255,6 +287,10 @@ void LiveSession::track_takes(std::stop_token stop) {
       const std::filesystem::path dir = t.dir;
       const auto init_path =
           std::filesystem::exists(dir / "init.csv") ? dir / "init.csv" : dir / "sim_init.csv";
+      if (!std::filesystem::exists(init_path)) {
+        untracked.push_back(t.id);
+        continue;
+      }
       const vision::TakeTrackingSummary s = vision::track_take(
           take, markers_, vision::StereoCalibration::load(dir / "calibration.yml"),
           vision::read_marker_init(init_path, markers_), tracking, corpus, t.id);
@@ -267,8 +303,16 @@ void LiveSession::track_takes(std::stop_token stop) {
     throw;
   }
   refresh_takes();
-  log(todo.empty() ? "no new complete takes to track (of those chosen)"
-                   : "tracked " + std::to_string(todo.size()) + " takes into " + corpus.string());
+  std::string done = todo.empty() ? "no new complete takes to track (of those chosen)"
+                                  : "tracked " + std::to_string(todo.size() - untracked.size()) +
+                                        " takes into " + corpus.string();
+  if (!untracked.empty()) {
+    done += "; not " + untracked.front() +
+            (untracked.size() > 1 ? " and " + std::to_string(untracked.size() - 1) + " more" : "") +
+            ": no markers were placed when recorded (write each one's init.csv: "
+            "marker,camera,x_px,y_px, or record it again after placing them)";
+  }
+  log(done);
 }
 
 void LiveSession::train(std::stop_token stop) {

@@ -5,12 +5,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
 
+#include "assets.h"
 #include "live_session_waits.h"
+#include "vision/marker_init.h"
+#include "vision/marker_set.h"
 
 namespace speechface {
 namespace {
@@ -142,6 +147,53 @@ TEST(LiveRecording, TheModelsJobsRunWhileATakeRecords) {
       90s);
   ASSERT_EQ(snap.takes.size(), 1u) << snap.message;
   EXPECT_EQ(snap.takes[0].status, "complete") << snap.message;
+}
+
+// The operator's markers carry over to the takes: where the live tracker has
+// them on a take's first frame pair is the take's init.csv, which Track takes
+// starts from. On the simulated rig, with the head swaying, they are where
+// the rig says they are on that frame (sim_init.csv).
+TEST(LiveRecording, TheMarkersPlacedLiveStartEachTakesTracking) {
+  app::LiveOptions o = quiet_simulated_rig("live-take-init");
+  o.place_markers_from_simulation = true;  // as the operator's 54 clicks would
+  o.sim_sway = 8;
+  app::LiveSession session(o);
+  ui::PanelSnapshot snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.markers_ready; }, 60s);
+  ASSERT_TRUE(snap.markers_ready) << snap.message;
+  session.handle(ui::StartRecording{});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.takes.size() == 1 && s.job.empty(); },
+      90s);
+  ASSERT_EQ(snap.takes.size(), 1u) << snap.message;
+  ASSERT_EQ(snap.takes[0].status, "complete") << snap.message;
+  const auto take = o.session_dir / "takes" / snap.takes[0].id;
+  ASSERT_TRUE(std::filesystem::exists(take / "init.csv"));
+  const auto markers = vision::MarkerSet::load(app::asset_path("markers/mpeg4_27.csv"));
+  const vision::MarkerInit live = vision::read_marker_init(take / "init.csv", markers);
+  const vision::MarkerInit truth = vision::read_marker_init(take / "sim_init.csv", markers);
+  double worst = 0, sum = 0;
+  int n = 0;
+  for (int c = 0; c < 2; ++c) {
+    for (size_t m = 0; m < markers.size(); ++m) {
+      ASSERT_TRUE(live.positions[c][m]) << markers[m].fdp << " in camera " << c;
+      const double e = std::hypot(live.positions[c][m]->x - truth.positions[c][m]->x,
+                                  live.positions[c][m]->y - truth.positions[c][m]->y);
+      worst = std::max(worst, e);
+      sum += e * e;
+      ++n;
+    }
+  }
+  std::printf("init.csv against the rig's truth: %.3f px RMS, worst %.3f px\n", std::sqrt(sum / n),
+              worst);
+  EXPECT_LT(std::sqrt(sum / n), 0.3);
+  EXPECT_LT(worst, 0.8);
+  session.handle(ui::TrackTakes{});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.model_job.empty() && s.takes[0].tracked; },
+      120s);
+  EXPECT_TRUE(snap.takes[0].tracked) << snap.job_log;
+  EXPECT_EQ(snap.job_log.rfind("tracked 1 takes", 0), 0u) << snap.job_log;
 }
 
 TEST(LiveRecording, AScriptThatCannotBeUsedIsRefusedWithTheReason) {
