@@ -270,6 +270,36 @@ TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
   const auto nice = thread_nice_values();
   for (const char* n : {"sf-camera-0", "sf-camera-1"})
     EXPECT_TRUE(nice.at(n).count(this_threads_nice())) << n << " was lowered";
+  // A take recorded before any marker was placed says it cannot be tracked,
+  // and Track takes names it instead of failing on it.
+  session.handle(ui::StartRecording{});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.recording; }, 30s);
+  ASSERT_TRUE(snap.recording) << snap.message;
+  std::this_thread::sleep_for(1s);
+  session.handle(ui::StopRecording{});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.takes.size() == 1 && s.job.empty(); },
+      30s);
+  ASSERT_EQ(snap.takes.size(), 1u) << snap.message;
+  EXPECT_NE(snap.message.find("no markers were placed as it began, so it cannot be tracked"),
+            std::string::npos)
+      << snap.message;
+  if (snap.takes[0].status == "complete") {
+    session.handle(ui::TrackTakes{});
+    snap = wait_for(
+        session,
+        [](const ui::PanelSnapshot& s) {
+          return s.model_job.empty() && s.job_log.find(" takes") != std::string::npos;
+        },
+        60s);
+    EXPECT_EQ(snap.job_log.rfind("tracked 0 takes", 0), 0u) << snap.job_log;
+    EXPECT_NE(snap.job_log.find("; not " + snap.takes[0].id + ": no markers were placed"),
+              std::string::npos)
+        << snap.job_log;
+  } else {
+    ADD_FAILURE() << "the take is " << snap.takes[0].status << ": " << snap.message;
+  }
 
   cam_b->kill(SIGKILL);
   snap = wait_for(
