@@ -140,7 +140,7 @@ class LiveSession {
   std::shared_ptr<CaptureSession> capture() const;
   ui::UseDevices chosen_devices() const;  // the ones running, or to start again
   // The calibration for the devices now open: the rig's own, the session's
-  // calibration.yml, or an uncalibrated placeholder.
+  // calibration.yml, or an uncalibrated placeholder. With mutex_ held.
   void choose_calibration();
   std::filesystem::path next_take_dir(int sentence, int repetition);
   // Marks the schedule entries this speaker has a complete take of in the
@@ -170,6 +170,7 @@ class LiveSession {
   bool devices_changing_ = false;
   // vision
   vision::StereoCalibration calibration_;
+  bool calibrated_ = false;  // calibration_ is the cameras' own, not the placeholder
   std::optional<vision::StereoCalibration> pending_calibration_;  // for the vision worker to take
   std::string calibration_summary_;
   std::deque<ui::PanelCommand> vision_commands_;

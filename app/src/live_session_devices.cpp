@@ -33,16 +33,19 @@ ui::UseDevices LiveSession::chosen_devices() const {
 
 void LiveSession::choose_calibration() {
   const auto file = options_.session_dir / "calibration.yml";
+  calibrated_ = true;
   if (devices_.rig) {
     calibration_ = devices_.rig->calibration();
     calibration_summary_ = "the simulated rig's own cameras (exact)";
     return;
   }
+  calibrated_ = false;
   calibration_ = vision::VirtualRig(markers_).calibration();
   calibration_summary_ = "not calibrated: 3D and v1..v4 are only indicative until you calibrate";
   if (!std::filesystem::exists(file)) return;
   try {
     calibration_ = vision::StereoCalibration::load(file);
+    calibrated_ = true;
     calibration_summary_ = "loaded " + file.string();
   } catch (const std::exception& e) {
     calibration_summary_ = std::string(e.what()) + "; " + calibration_summary_;

@@ -81,9 +81,11 @@ bool LiveSession::write_take_init(const std::filesystem::path& take) {
 void LiveSession::record_take() {
   int sentence = 0, repetition = 0;
   std::string speaker;
+  std::optional<vision::StereoCalibration> calibration;  // the take's: the cameras' as it began
   const auto capture = this->capture();
   {
     std::lock_guard lock(mutex_);
+    if (calibrated_) calibration = calibration_;
     if (!scripted_recording_) {  // stopped while it waited in the queue
       message_ = "take cancelled";
       return;
@@ -96,7 +98,7 @@ void LiveSession::record_take() {
   info.speaker = speaker;
   info.sentence = script_[static_cast<size_t>(sentence)];
   info.repetition = repetition;
-  info.calibration_file = "calibration.yml";
+  info.calibration_file = calibration ? "calibration.yml" : "";
   int64_t max_slots = -1;
   if (devices_.rig) {
     // The simulated speaker says the script round and round, each time a little
@@ -163,7 +165,7 @@ void LiveSession::record_take() {
     if (max_slots < 0 && std::chrono::steady_clock::now() - recording_started_ > 120s) break;
   }
   const std::string status = capture->stop_recording();
-  calibration_.save(dir / "calibration.yml");
+  if (calibration) calibration->save(dir / "calibration.yml");
   const bool placed = write_take_init(dir);
   refresh_takes();
   std::lock_guard lock(mutex_);
@@ -173,6 +175,10 @@ void LiveSession::record_take() {
     message_ +=
         "; no markers were placed as it began, so it cannot be tracked: place them "
         "(Cameras) before the next take";
+  if (!calibration)
+    message_ +=
+        "; recorded before calibrating: Track takes uses the session's calibration "
+        "once it is made (Calibration tab)";
   if (status != "complete") {  // the prompt stays, to be recorded again
     message_ += "; Record to take it again, or > to go on";
     return;
@@ -277,7 +283,7 @@ void LiveSession::track_takes(std::stop_token stop) {
   const auto corpus = options_.session_dir / "corpus";
   vision::TakeTrackingOptions tracking;
   tracking.stop = stop;
-  std::vector<std::string> untracked;  // no marker positions for their first frame
+  std::vector<std::string> no_markers, no_calibration;  // the takes that cannot be tracked yet
   int n = 0;
   try {
     for (const auto& t : todo) {
@@ -287,13 +293,22 @@ void LiveSession::track_takes(std::stop_token stop) {
       const std::filesystem::path dir = t.dir;
       const auto init_path =
           std::filesystem::exists(dir / "init.csv") ? dir / "init.csv" : dir / "sim_init.csv";
+      // The cameras' calibration as the take began, or, for a take recorded
+      // before calibrating, the session's made since.
+      auto calibration = dir / "calibration.yml";
+      if (!std::filesystem::exists(calibration))
+        calibration = options_.session_dir / "calibration.yml";
       if (!std::filesystem::exists(init_path)) {
-        untracked.push_back(t.id);
+        no_markers.push_back(t.id);
         continue;
       }
-      const vision::TakeTrackingSummary s = vision::track_take(
-          take, markers_, vision::StereoCalibration::load(dir / "calibration.yml"),
-          vision::read_marker_init(init_path, markers_), tracking, corpus, t.id);
+      if (!std::filesystem::exists(calibration)) {
+        no_calibration.push_back(t.id);
+        continue;
+      }
+      const vision::TakeTrackingSummary s =
+          vision::track_take(take, markers_, vision::StereoCalibration::load(calibration),
+                             vision::read_marker_init(init_path, markers_), tracking, corpus, t.id);
       audio::add_take_to_corpus(
           corpus, {t.id, take.info().sentence, take.info().repetition, {}, {}}, dir / "audio.wav");
       if (!s.lost.empty()) log(t.id + ": " + s.lost.front());
@@ -303,15 +318,20 @@ void LiveSession::track_takes(std::stop_token stop) {
     throw;
   }
   refresh_takes();
-  std::string done = todo.empty() ? "no new complete takes to track (of those chosen)"
-                                  : "tracked " + std::to_string(todo.size() - untracked.size()) +
-                                        " takes into " + corpus.string();
-  if (!untracked.empty()) {
-    done += "; not " + untracked.front() +
-            (untracked.size() > 1 ? " and " + std::to_string(untracked.size() - 1) + " more" : "") +
-            ": no markers were placed when recorded (write each one's init.csv: "
-            "marker,camera,x_px,y_px, or record it again after placing them)";
-  }
+  const size_t tracked = todo.size() - no_markers.size() - no_calibration.size();
+  std::string done = todo.empty()
+                         ? "no new complete takes to track (of those chosen)"
+                         : "tracked " + std::to_string(tracked) + " takes into " + corpus.string();
+  const auto not_these = [&](const std::vector<std::string>& ids, const char* why) {
+    if (ids.empty()) return;
+    done += "; not " + ids.front() +
+            (ids.size() > 1 ? " and " + std::to_string(ids.size() - 1) + " more" : "") + ": " + why;
+  };
+  not_these(no_markers,
+            "no markers were placed when recorded (write each one's init.csv: "
+            "marker,camera,x_px,y_px, or record it again after placing them)");
+  not_these(no_calibration,
+            "recorded before calibrating: calibrate (Calibration tab), then Track takes");
   log(done);
 }
 
@@ -421,6 +441,7 @@ void LiveSession::calibrate(const ui::RunCalibration& board) {
                 r.rejected.size());
   std::lock_guard lock(mutex_);
   calibration_ = r.calibration;
+  calibrated_ = true;
   pending_calibration_ = calibration_;
   calibration_summary_ = summary;
 }

@@ -255,6 +255,7 @@ void LiveSession::handle(const ui::PanelCommand& command) {
             std::lock_guard lock(mutex_);
             if (!devices_.rig) return;
             calibration_ = devices_.rig->calibration();
+            calibrated_ = true;
             pending_calibration_ = calibration_;
             calibration_summary_ = "the simulated rig's own cameras (exact)";
           },

@@ -244,7 +244,8 @@ TEST(LiveDevices, SwitchingFrameRateStoppingAndStartingKeepTheSessionRunning) {
 
 // From the simulated rig to two real GigE Vision cameras (arv-fake-gv-camera
 // on loopback) at 30 fps, without a microphone, while the session runs; then
-// one of them dies, and the panel says so while the other goes on.
+// one of them dies, and the panel says so while the other goes on. A take
+// recorded on them before placing markers or calibrating says what it needs.
 TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
   auto cam_a = test::start_fake_gige_camera(21);
   auto cam_b = test::start_fake_gige_camera(22);
@@ -285,6 +286,12 @@ TEST(LiveDevices, SwitchesFromTheSimulatedRigToTwoGigECameras) {
   EXPECT_NE(snap.message.find("no markers were placed as it began, so it cannot be tracked"),
             std::string::npos)
       << snap.message;
+  // Nor were the cameras calibrated: the take keeps no placeholder as its calibration.
+  EXPECT_NE(snap.message.find("recorded before calibrating: Track takes uses the session's"),
+            std::string::npos)
+      << snap.message;
+  EXPECT_FALSE(
+      std::filesystem::exists(std::filesystem::path(snap.takes[0].dir) / "calibration.yml"));
   if (snap.takes[0].status == "complete") {
     session.handle(ui::TrackTakes{});
     snap = wait_for(

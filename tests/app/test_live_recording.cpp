@@ -152,8 +152,9 @@ TEST(LiveRecording, TheModelsJobsRunWhileATakeRecords) {
 // The operator's markers carry over to the takes: where the live tracker has
 // them on a take's first frame pair is the take's init.csv, which Track takes
 // starts from. On the simulated rig, with the head swaying, they are where
-// the rig says they are on that frame (sim_init.csv).
-TEST(LiveRecording, TheMarkersPlacedLiveStartEachTakesTracking) {
+// the rig says they are on that frame (sim_init.csv). A take recorded before
+// the cameras were calibrated waits for the session's calibration.
+TEST(LiveRecording, ATakeIsTrackedFromTheMarkersPlacedLiveAndACalibrationMadeLater) {
   app::LiveOptions o = quiet_simulated_rig("live-take-init");
   o.place_markers_from_simulation = true;  // as the operator's 54 clicks would
   o.sim_sway = 8;
@@ -188,9 +189,24 @@ TEST(LiveRecording, TheMarkersPlacedLiveStartEachTakesTracking) {
               worst);
   EXPECT_LT(std::sqrt(sum / n), 0.3);
   EXPECT_LT(worst, 0.8);
+  // A take recorded before calibrating (here: its calibration taken away) is
+  // tracked once the session has a calibration, with it.
+  const auto calibration = o.session_dir / "calibration.yml";
+  std::filesystem::rename(take / "calibration.yml", calibration.string() + ".later");
+  const auto tracking_done = [](const ui::PanelSnapshot& s) {
+    return s.model_job.empty() && s.job_log.rfind("tracked ", 0) == 0;
+  };
+  session.handle(ui::TrackTakes{});
+  snap = wait_for(session, tracking_done, 60s);
+  EXPECT_EQ(snap.job_log.rfind("tracked 0 takes", 0), 0u) << snap.job_log;
+  EXPECT_NE(snap.job_log.find("; not " + snap.takes[0].id + ": recorded before calibrating"),
+            std::string::npos)
+      << snap.job_log;
+  EXPECT_FALSE(snap.takes[0].tracked);
+  std::filesystem::rename(calibration.string() + ".later", calibration);
   session.handle(ui::TrackTakes{});
   snap = wait_for(
-      session, [](const ui::PanelSnapshot& s) { return s.model_job.empty() && s.takes[0].tracked; },
+      session, [&](const ui::PanelSnapshot& s) { return tracking_done(s) && s.takes[0].tracked; },
       120s);
   EXPECT_TRUE(snap.takes[0].tracked) << snap.job_log;
   EXPECT_EQ(snap.job_log.rfind("tracked 1 takes", 0), 0u) << snap.job_log;
