@@ -33,9 +33,9 @@ ui::UseDevices LiveSession::chosen_devices() const {
 
 void LiveSession::choose_calibration() {
   const auto file = options_.session_dir / "calibration.yml";
-  calibrated_ = true;
   if (devices_.rig) {
     calibration_ = devices_.rig->calibration();
+    calibrated_ = true;
     calibration_summary_ = "the simulated rig's own cameras (exact)";
     return;
   }
