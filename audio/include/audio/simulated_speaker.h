@@ -29,7 +29,6 @@ struct SpeakerStyle {
   SynthesisOptions voice;
   double target_variation = 0.08;  // repetitions differ as a real speaker's do
   unsigned seed = 1;
-  std::stop_token stop;  // asked: throws capture::Stopped between takes, takes.csv unwritten
 };
 
 // One sentence: audio at 16 kHz and v1..v4 at 60 Hz over its whole length.
