@@ -25,6 +25,7 @@ add_module(capture
     src/take_reader.cpp
     src/take_recorder.cpp
     src/take_writer.cpp
+    src/whole_file.cpp
     src/v4l2_camera.cpp
     src/video_file.cpp
   PUBLIC

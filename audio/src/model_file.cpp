@@ -4,13 +4,14 @@
 
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <system_error>
+#include <string_view>
 #include <type_traits>
+
+#include "capture/whole_file.h"
 
 namespace speechface::audio {
 namespace {
@@ -186,24 +187,12 @@ void save_model(const Model& model, const std::filesystem::path& path) {
   const std::string& body = payload.bytes();
   const auto crc = static_cast<uint32_t>(
       crc32(0L, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
-  // Written whole, then renamed: a model file that is there is complete, and
-  // one that fails leaves the one before.
-  const auto part = std::filesystem::path(path).concat(".part");
-  std::ofstream out(part, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path.string() + ": cannot create the model file");
-  out.write(kMagic, sizeof kMagic);
   file.put<uint32_t>(kModelFormatVersion);
   file.put<uint64_t>(body.size());
-  out.write(file.bytes().data(), static_cast<std::streamsize>(file.bytes().size()));
-  out.write(body.data(), static_cast<std::streamsize>(body.size()));
-  out.write(reinterpret_cast<const char*>(&crc), sizeof crc);
-  out.close();
-  if (!out) {
-    std::error_code ignored;
-    std::filesystem::remove(part, ignored);
-    throw std::runtime_error(path.string() + ": writing the model failed; is the disk full?");
-  }
-  std::filesystem::rename(part, path);
+  // Whole or not at all: a model file that is there is complete.
+  capture::write_file_whole(path,
+                            {std::string_view(kMagic, sizeof kMagic), file.bytes(), body,
+                             std::string_view(reinterpret_cast<const char*>(&crc), sizeof crc)});
 }
 
 Model load_model(const std::filesystem::path& path) {

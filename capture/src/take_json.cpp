@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "capture/whole_file.h"
+
 namespace speechface::capture::detail {
 
 void write_take_json(const std::filesystem::path& path, const TakeInfo& info) {
@@ -27,14 +29,7 @@ void write_take_json(const std::filesystem::path& path, const TakeInfo& info) {
   j["microphone"] = {{"id", info.microphone.id},
                      {"sample_rate_hz", info.microphone.sample_rate_hz}};
   j["video_codec"] = info.video_codec;
-  const auto tmp = std::filesystem::path(path).concat(".tmp");
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << j.dump(2) << '\n';
-    out.close();
-    if (!out) throw std::runtime_error(path.string() + ": writing failed; is the disk full?");
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_whole(path, {j.dump(2), "\n"});
 }
 
 TakeInfo read_take_json(const std::filesystem::path& path) {

@@ -1,5 +1,5 @@
-// LineFile: a file written whole is there only once complete, and a failed
-// write says which file and that the disk is full.
+// LineFile and write_file_whole: a file written whole is there only once
+// complete, and a failed write says which file and that the disk is full.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "capture/line_file.h"
+#include "capture/whole_file.h"
 #include "test_paths.h"
 
 namespace speechface::capture {
@@ -68,6 +69,20 @@ TEST(LineFile, AFileThatCannotBeMadeSaysWhy) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "/nonexistent-dir/x.csv: cannot create (No such file or directory)");
+  }
+}
+
+TEST(WholeFile, ReplacesTheFileBeforeOnlyOnceWrittenAndSaysWhyItCannot) {
+  const auto path = test::fresh_temp_dir("whole-file") / "take.json";
+  write_file_whole(path, {"{\"a\": 1}", "\n"});
+  write_file_whole(path, {"{\"a\": 2}", "\n"});
+  EXPECT_EQ(read(path), "{\"a\": 2}\n");
+  EXPECT_FALSE(std::filesystem::exists(path.string() + ".part"));
+  try {
+    write_file_whole("/nonexistent-dir/x.model", {"x"});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent-dir/x.model: cannot create (No such file or directory)");
   }
 }
 
