@@ -341,10 +341,9 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
 void LiveSession::track(const capture::AvSlot& slot) {
   tracker_->track(slot.has_frame[0] ? &slot.frames[0].image : nullptr,
                   slot.has_frame[1] ? &slot.frames[1].image : nullptr);
-  const std::vector<vision::MarkerObservation> views[2] = {tracker_->observations(0),
-                                                           tracker_->observations(1)};
   std::lock_guard lock(mutex_);
-  take_start_.tracked(slot.index, views, slot.has_frame[0] && slot.has_frame[1]);
+  take_start_.tracked(slot.index, tracker_->observations(0), tracker_->observations(1),
+                      slot.has_frame[0] && slot.has_frame[1]);
 }
 
 void LiveSession::catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot,

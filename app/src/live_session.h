@@ -181,9 +181,8 @@ class LiveSession {
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];
   std::vector<vision::Vec2> truth_[2];  // the simulated rig's marker pixels in those pictures
-  std::map<int, std::set<int>> sim_cycles_used_;
-  TakeStartMarkers take_start_;  // the markers on the first pair of the take being recorded  //
-                                 // sentence → sayings recorded (simulated rig)
+  std::map<int, std::set<int>> sim_cycles_used_;  // sentence → sayings recorded (simulated rig)
+  TakeStartMarkers take_start_;  // the markers on the first pair of the take being recorded
   std::optional<vision::LipParameters> measured_;
   int next_marker_ = 0, next_camera_ = 0;  // the tracker's, for the panel
   bool markers_ready_ = false, neutral_captured_ = false;

@@ -12,20 +12,21 @@ void TakeStartMarkers::began_at(int64_t first_slot) {
   resolve();
 }
 
-void TakeStartMarkers::tracked(int64_t slot, const std::vector<vision::MarkerObservation> views[2],
-                               bool both) {
+void TakeStartMarkers::tracked(int64_t slot, const std::vector<vision::MarkerObservation>& left,
+                               const std::vector<vision::MarkerObservation>& right, bool both) {
   if (next_ < 0 || slot < next_) return;
   if (slot > next_) {  // a slot went by untracked: the take's first pair may be among them
     reset();
     return;
   }
   if (both) {
+    const std::vector<vision::MarkerObservation>* views[2] = {&left, &right};
     vision::MarkerInit& init = pairs_[slot];
     for (int c = 0; c < 2; ++c) {
-      init.positions[c].assign(views[c].size(), std::nullopt);
-      for (size_t m = 0; m < views[c].size(); ++m)
-        if (views[c][m].state == vision::MarkerState::kTracking)
-          init.positions[c][m] = views[c][m].px;
+      const auto& view = *views[c];
+      init.positions[c].assign(view.size(), std::nullopt);
+      for (size_t m = 0; m < view.size(); ++m)
+        if (view[m].state == vision::MarkerState::kTracking) init.positions[c][m] = view[m].px;
     }
   }
   next_ = slot + 1;

@@ -26,8 +26,10 @@ class TakeStartMarkers {
   void began_at(int64_t first_slot);
   // The slot the vision worker must track next, or -1 when the newest will do.
   int64_t next_wanted() const { return next_; }
-  // A slot tracked; `views` the markers in both cameras (empty without both pictures).
-  void tracked(int64_t slot, const std::vector<vision::MarkerObservation> views[2], bool both);
+  // A slot tracked: the markers in the left and the right camera, and whether
+  // the slot had both pictures.
+  void tracked(int64_t slot, const std::vector<vision::MarkerObservation>& left,
+               const std::vector<vision::MarkerObservation>& right, bool both);
   // The markers tracked (kTracking) on the take's first pair; nullopt until
   // known, and when it cannot be.
   const std::optional<vision::MarkerInit>& result() const { return result_; }

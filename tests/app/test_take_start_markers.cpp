@@ -20,7 +20,7 @@ void track(TakeStartMarkers& t, int64_t slot, bool both = true) {
                 {{static_cast<double>(slot), 2.0}, 0.9, MarkerState::kTracking}};
   }
   views[1][0].state = MarkerState::kLost;
-  t.tracked(slot, views, both);
+  t.tracked(slot, views[0], views[1], both);
 }
 
 TEST(TakeStartMarkers, TheTakesFirstPairGivesTheMarkers) {
