@@ -301,6 +301,21 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
                          save_chessboard_pair(*pair, p.inner_cols, p.inner_rows);
                        });
                      },
+                     [&](const ui::MarkNotVisible& n) {
+                       std::string said;
+                       try {
+                         tracker_->set_not_visible(n.camera, n.marker);
+                         const vision::Marker& m = markers_[static_cast<size_t>(n.marker)];
+                         said = m.fdp + " " + m.prompt + ": left out of the " +
+                                (n.camera == 0 ? "left" : "right") +
+                                " view, which cannot see it (Ask again brings it back)";
+                       } catch (const std::exception& e) {
+                         said = e.what();
+                       }
+                       std::lock_guard lock(mutex_);
+                       message_ = said;
+                     },
+                     [&](const ui::AskAgainNotVisible&) { tracker_->ask_again_not_visible(); },
                      [&](const ui::ClearMarkers&) { tracker_->clear(); },
                      [&](const ui::CaptureNeutral&) { tracker_->capture_neutral(); },
                      [&](const auto&) {}},  // the rest are not the vision worker's

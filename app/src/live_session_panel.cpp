@@ -67,6 +67,7 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
   s.scanning_devices = scanning_;
   if (s.marker_names.empty()) {  // the same every frame
     for (const auto& m : markers_.markers()) s.marker_names.push_back(m.fdp + " " + m.prompt);
+    s.marker_needed = vision::needed_in_both_views(markers_);
   }
   for (int c = 0; c < 2; ++c) {
     ui::CameraImage& v = s.views[c];
@@ -83,9 +84,10 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     for (const auto& o : observations_[c]) {
       v.markers.push_back({static_cast<float>(o.px.x), static_cast<float>(o.px.y),
                            static_cast<float>(o.confidence),
-                           o.state == vision::MarkerState::kTracking ? 1
-                           : o.state == vision::MarkerState::kLost   ? 2
-                                                                     : 0});
+                           o.state == vision::MarkerState::kTracking     ? 1
+                           : o.state == vision::MarkerState::kLost       ? 2
+                           : o.state == vision::MarkerState::kNotVisible ? 3
+                                                                         : 0});
     }
     v.truth.clear();
     for (const auto& t : truth_[c])
@@ -176,6 +178,14 @@ void LiveSession::handle(const ui::PanelCommand& command) {
   std::visit(
       Overloaded{
           [&](const ui::PlaceMarker& c) {
+            std::lock_guard lock(mutex_);
+            vision_commands_.push_back(c);
+          },
+          [&](const ui::MarkNotVisible& c) {
+            std::lock_guard lock(mutex_);
+            vision_commands_.push_back(c);
+          },
+          [&](const ui::AskAgainNotVisible& c) {
             std::lock_guard lock(mutex_);
             vision_commands_.push_back(c);
           },

@@ -152,8 +152,10 @@ TEST(LiveRecording, TheModelsJobsRunWhileATakeRecords) {
 // The operator's markers carry over to the takes: where the live tracker has
 // them on a take's first frame pair is the take's init.csv, which Track takes
 // starts from. On the simulated rig, with the head swaying, they are where
-// the rig says they are on that frame (sim_init.csv). A take recorded before
-// the cameras were calibrated waits for the session's calibration.
+// the rig says they are on that frame (sim_init.csv); one the operator left
+// out of a view is not in it there, and the take is tracked without it. A take
+// recorded before the cameras were calibrated waits for the session's
+// calibration.
 TEST(LiveRecording, ATakeIsTrackedFromTheMarkersPlacedLiveAndACalibrationMadeLater) {
   app::LiveOptions o = quiet_simulated_rig("live-take-init");
   o.place_markers_from_simulation = true;  // as the operator's 54 clicks would
@@ -162,6 +164,31 @@ TEST(LiveRecording, ATakeIsTrackedFromTheMarkersPlacedLiveAndACalibrationMadeLat
   ui::PanelSnapshot snap = wait_for(
       session, [](const ui::PanelSnapshot& s) { return s.markers_ready; }, 60s);
   ASSERT_TRUE(snap.markers_ready) << snap.message;
+  // The operator says the right camera cannot see the right jaw angle (2.14);
+  // the left lip corner (8.3) it may not leave out.
+  const auto markers = vision::MarkerSet::load(app::asset_path("markers/mpeg4_27.csv"));
+  const int jaw = markers.index_of("2.14"), corner = markers.index_of("8.3");
+  session.handle(ui::MarkNotVisible{1, corner});
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) {
+        return s.message.find("needed in both views") != std::string::npos;
+      },
+      5s);
+  EXPECT_NE(snap.message.find("8.3 left lip corner is needed in both views"), std::string::npos)
+      << snap.message;
+  session.handle(ui::MarkNotVisible{1, jaw});
+  snap = wait_for(
+      session,
+      [&](const ui::PanelSnapshot& s) {
+        return s.views[1].markers.size() == markers.size() &&
+               s.views[1].markers[static_cast<size_t>(jaw)].state == 3 && s.measured_valid;
+      },
+      10s);
+  ASSERT_EQ(snap.views[1].markers[static_cast<size_t>(jaw)].state, 3) << snap.message;
+  EXPECT_EQ(snap.views[1].markers[static_cast<size_t>(corner)].state, 1);
+  EXPECT_TRUE(snap.markers_ready);
+  EXPECT_TRUE(snap.measured_valid) << "no lips measured without 2.14 in the right view";
   session.handle(ui::StartRecording{});
   snap = wait_for(
       session, [](const ui::PanelSnapshot& s) { return s.takes.size() == 1 && s.job.empty(); },
@@ -170,13 +197,16 @@ TEST(LiveRecording, ATakeIsTrackedFromTheMarkersPlacedLiveAndACalibrationMadeLat
   ASSERT_EQ(snap.takes[0].status, "complete") << snap.message;
   const auto take = o.session_dir / "takes" / snap.takes[0].id;
   ASSERT_TRUE(std::filesystem::exists(take / "init.csv"));
-  const auto markers = vision::MarkerSet::load(app::asset_path("markers/mpeg4_27.csv"));
   const vision::MarkerInit live = vision::read_marker_init(take / "init.csv", markers);
   const vision::MarkerInit truth = vision::read_marker_init(take / "sim_init.csv", markers);
   double worst = 0, sum = 0;
   int n = 0;
   for (int c = 0; c < 2; ++c) {
     for (size_t m = 0; m < markers.size(); ++m) {
+      if (c == 1 && static_cast<int>(m) == jaw) {  // left out there: not in the take's init
+        EXPECT_FALSE(live.positions[c][m]) << "2.14 was left out of the right view";
+        continue;
+      }
       ASSERT_TRUE(live.positions[c][m]) << markers[m].fdp << " in camera " << c;
       const double e = std::hypot(live.positions[c][m]->x - truth.positions[c][m]->x,
                                   live.positions[c][m]->y - truth.positions[c][m]->y);

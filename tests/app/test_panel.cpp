@@ -381,8 +381,24 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
     }
     for (int m = 7; m < 27; ++m) EXPECT_EQ(s["markers"][c][m]["state"], 0);
   }
-  // Shift-click places exactly where clicked: the nose tip, 3 px to the right.
   ASSERT_EQ(s["next_marker"], 6);
+  ASSERT_EQ(s["next_camera"], 0);
+  // N for the nose tip (9.3): refused, for v3 and v4 are measured from it; the
+  // panel asks for it still.
+  xdotool("key --window " + win + " n");
+  s = wait_for_state(
+      state,
+      [](const json& j) {
+        return j["message"].get<std::string>().find("needed in both views") != std::string::npos;
+      },
+      5s);
+  EXPECT_NE(s["message"].get<std::string>().find("9.3 nose tip is needed in both views"),
+            std::string::npos)
+      << s["message"];
+  EXPECT_EQ(s["markers"][0][6]["state"], 0);
+  EXPECT_EQ(s["next_marker"], 6);
+  EXPECT_EQ(s["next_camera"], 0);
+  // Shift-click places exactly where clicked: the nose tip, 3 px to the right.
   {
     const json& t = s["truth"][0][6];
     const auto [x, y] = screen_of(s, 0, t["x"].get<double>() + 3.0, t["y"].get<double>());
@@ -432,6 +448,39 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
   EXPECT_EQ(s["pictures_held"], false) << "H did not let the pictures go";
   EXPECT_EQ(s["markers"][1][6]["state"], 1);
   EXPECT_LT(distance_to_truth(s, 1, 6), 1.0);
+  // The left nostril (9.1), which the lips do not need: N says the left view
+  // cannot see it, and the panel asks for it in the right view; the button says
+  // the same there, and the right nostril is next.
+  ASSERT_EQ(s["next_marker"], 7);
+  ASSERT_EQ(s["next_camera"], 0);
+  xdotool("key --window " + win + " n");
+  s = wait_for_state(
+      state, [](const json& j) { return j["markers"][0][7]["state"] == 3; }, 5s);
+  ASSERT_EQ(s["markers"][0][7]["state"], 3) << "N did not mark 9.1 not visible in the left view";
+  EXPECT_EQ(s["next_marker"], 7);
+  EXPECT_EQ(s["next_camera"], 1);
+  EXPECT_NE(s["message"].get<std::string>().find("9.1 left nostril: left out of the left view"),
+            std::string::npos)
+      << s["message"];
+  click_control(state, win, "Not visible here");
+  s = wait_for_state(
+      state, [](const json& j) { return j["markers"][1][7]["state"] == 3; }, 5s);
+  ASSERT_EQ(s["markers"][1][7]["state"], 3) << "the button did not mark 9.1 in the right view";
+  EXPECT_EQ(s["next_marker"], 8);
+  EXPECT_EQ(s["next_camera"], 0);
+  // Ask again: both asked for anew, from the left view.
+  click_control(state, win, "Ask again");
+  s = wait_for_state(
+      state,
+      [](const json& j) {
+        return j["markers"][0][7]["state"] == 0 && j["markers"][1][7]["state"] == 0;
+      },
+      5s);
+  EXPECT_EQ(s["markers"][0][7]["state"], 0);
+  EXPECT_EQ(s["markers"][1][7]["state"], 0);
+  EXPECT_EQ(s["next_marker"], 7);
+  EXPECT_EQ(s["next_camera"], 0);
+  EXPECT_FALSE(s["controls"].contains("Ask again"));
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
 }

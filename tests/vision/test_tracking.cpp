@@ -1,6 +1,7 @@
 // Tracking, triangulation and lip parameters on the virtual rig, against its truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -8,6 +9,7 @@
 
 #include "test_paths.h"
 #include "vision/face_reconstruction.h"
+#include "vision/live_face_tracker.h"
 #include "vision/marker_snap.h"
 #include "vision/marker_tracker.h"
 #include "vision/virtual_rig.h"
@@ -228,6 +230,63 @@ TEST(VirtualRigTracking, OneCameraMarkersAreFlagged) {
   EXPECT_EQ(f.view[0], MarkerView::kBoth);
   EXPECT_FALSE(f.lips_mm.has_value());  // 8.3 is needed for v1
   EXPECT_TRUE(f.head_found);
+}
+
+// The operator says the right view cannot see the right jaw angle (2.14): it
+// is asked for no more there, never tracked there, and the lips are measured
+// without it. Those the lips or the head frame need cannot be left out; Ask
+// again brings the left-out ones back to be placed.
+TEST(LiveFaceTracker, AMarkerOneViewCannotSeeIsLeftOutThereAndTheLipsAreStillMeasured) {
+  const VirtualRig rig(markers());
+  const MarkerSet set = markers();
+  const int jaw = set.index_of("2.14"), corner = set.index_of("8.3"), bridge = set.index_of("9.12");
+  LiveFaceTracker tracker(set, rig.calibration());
+  RigState s;
+  capture::Image img[2] = {rig.render(0, s, 0), rig.render(1, s, 0)};
+  for (int c = 0; c < 2; ++c)
+    for (size_t i = 0; i < set.size(); ++i)
+      if (!(c == 1 && static_cast<int>(i) == jaw))
+        tracker.place(c, static_cast<int>(i), rig.marker_pixels(c, s)[i], img[c]);
+  int m = -1, c = -1;
+  ASSERT_TRUE(tracker.next_to_place(m, c));
+  EXPECT_EQ(m, jaw);
+  EXPECT_EQ(c, 1);
+  EXPECT_FALSE(tracker.ready());
+  for (const int needed : {corner, bridge}) {
+    try {
+      tracker.set_not_visible(1, needed);
+      ADD_FAILURE() << "marker " << needed << " was left out, though the lips need it";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("needed in both views"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(tracker.observations(1)[static_cast<size_t>(needed)].state, MarkerState::kTracking);
+  }
+  tracker.set_not_visible(1, jaw);
+  EXPECT_TRUE(tracker.ready());
+  EXPECT_FALSE(tracker.next_to_place(m, c));
+  // 30 neutral frames, then the mouth opens: the lips follow, 2.14 stays out.
+  for (int k = 1; k <= 45; ++k) {
+    s.t_s = k / 60.0;
+    const double open = std::clamp((k - 30) / 15.0, 0.0, 1.0);  // over a quarter second
+    s.lips_mm = {2.0 * open, 8.0 * open, 4.0 * open, 6.0 * open};
+    img[0] = rig.render(0, s, static_cast<uint64_t>(k));
+    img[1] = rig.render(1, s, static_cast<uint64_t>(k));
+    tracker.track(&img[0], &img[1]);
+    EXPECT_EQ(tracker.observations(1)[static_cast<size_t>(jaw)].state, MarkerState::kNotVisible);
+    EXPECT_EQ(tracker.observations(0)[static_cast<size_t>(jaw)].state, MarkerState::kTracking);
+  }
+  ASSERT_TRUE(tracker.neutral_captured());
+  ASSERT_TRUE(tracker.lips().has_value()) << "no lips measured without 2.14 in the right view";
+  for (size_t p = 0; p < 4; ++p)
+    EXPECT_NEAR((*tracker.lips())[p], s.lips_mm[p], 0.5) << "v" << p + 1;
+  // Ask again: 2.14 is asked for in the right view, and placing it there tracks it.
+  tracker.ask_again_not_visible();
+  ASSERT_TRUE(tracker.next_to_place(m, c));
+  EXPECT_EQ(m, jaw);
+  EXPECT_EQ(c, 1);
+  tracker.place(1, jaw, rig.marker_pixels(1, s)[static_cast<size_t>(jaw)], img[1]);
+  EXPECT_TRUE(tracker.ready());
+  EXPECT_EQ(tracker.observations(1)[static_cast<size_t>(jaw)].state, MarkerState::kTracking);
 }
 
 TEST(Tracker, RejectsMarkersAtTheBorder) {

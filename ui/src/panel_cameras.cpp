@@ -1,6 +1,8 @@
 // The two camera views: live pictures, markers with labels and confidence,
 // placement by click (the panel asks for each marker in turn, in both views),
-// drag to correct, a lost marker placed again with one click. The wheel zooms
+// drag to correct, a lost marker placed again with one click; N (or the button)
+// says the view cannot see the marker asked for, or the lost one under the
+// mouse, and Ask again undoes that. The wheel zooms
 // a view about the mouse and the right button drags it; the other view follows. A loupe shows the
 // picture around the mouse at full resolution and more while placing; a click
 // goes to the marker's centre nearby unless Shift is held.
@@ -45,6 +47,16 @@ void upload(CameraViewState& v, const CameraImage& img) {
   }
   v.texture = t.id;
   v.uploaded_version = img.version;
+}
+
+bool needed(const PanelSnapshot& s, int marker) {
+  return static_cast<size_t>(marker) >= s.marker_needed.size() ||
+         s.marker_needed[static_cast<size_t>(marker)];
+}
+
+// N, when no text field has the keyboard (GLFW's code for a letter is its ASCII).
+bool key_n_pressed() {
+  return !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('N', false);
 }
 
 ImU32 marker_colour(bool lost) {
@@ -166,7 +178,7 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   std::vector<int> order;                               // the markers to label
   for (size_t m = 0; m < img.markers.size(); ++m) {
     const MarkerView& mk = img.markers[m];
-    if (mk.state == 0) continue;
+    if (mk.state == 0 || mk.state == 3) continue;  // unplaced, or not visible in this view
     const bool lost = mk.state == 2;
     const ImVec2 p = on_screen(mk.x, mk.y);
     dl->AddCircle(p, lost ? 7.0f : 4.5f, marker_colour(lost), 12, lost ? 2.5f : 1.5f);
@@ -203,7 +215,8 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
                   std::none_of(v.labels.begin(), v.labels.end(),
                                [&](const MarkerLabel& o) { return overlap(r, o.rect); });
       for (size_t o = 0; free && o < img.markers.size(); ++o)
-        free = static_cast<int>(o) == m || img.markers[o].state == 0 || !overlap(r, circles[o]);
+        free = static_cast<int>(o) == m || img.markers[o].state == 0 || img.markers[o].state == 3 ||
+               !overlap(r, circles[o]);
       if (!free && !(lost && &r == &places[3])) continue;  // a lost one's goes below at the last
       dl->AddRectFilled({r.x - 1, r.y}, {r.x + r.w + 1, r.y + r.h}, IM_COL32(0, 0, 0, 150));
       dl->AddText({r.x, r.y}, marker_colour(lost), label);
@@ -211,12 +224,15 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
       break;
     }
   }
-  char tip[160] = "";
+  char tip[200] = "";
+  const bool near_lost = near >= 0 && img.markers[static_cast<size_t>(near)].state == 2;
   if (near >= 0) {
     const MarkerView& mk = img.markers[static_cast<size_t>(near)];
-    std::snprintf(tip, sizeof tip, "%s, confidence %.2f%s",
+    const bool may_leave_out = near_lost && s.markers_ready && !needed(s, near);
+    std::snprintf(tip, sizeof tip, "%s, confidence %.2f%s%s",
                   s.marker_names[static_cast<size_t>(near)].c_str(), mk.confidence,
-                  mk.state == 2 ? "\nLOST: click to place it again" : "\ndrag to correct");
+                  near_lost ? "\nLOST: click to place it again" : "\ndrag to correct",
+                  may_leave_out ? "; N: this view cannot see it" : "");
   }
   // The marker the panel asks for next, in this view.
   const bool asking = !s.markers_ready && s.next_camera == c &&
@@ -224,9 +240,12 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   if (asking) dl->AddRect(origin, far, IM_COL32(255, 220, 80, 255), 0, 0, 2.5f);
   const bool exact = ImGui::GetIO().KeyShift;
   if (hovered && !v.panning && (asking || v.dragging >= 0 || near >= 0)) loupe(v, img, mx, my, tip);
+  // While a marker is asked for, N is for that one (draw_cameras).
+  if (hovered && near_lost && s.markers_ready && !needed(s, near) && key_n_pressed())
+    out.push_back(MarkNotVisible{c, near});
   if (hovered) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      if (near >= 0 && img.markers[static_cast<size_t>(near)].state == 2) {
+      if (near_lost) {
         out.push_back(PlaceMarker{c, near, mx, my, exact});  // a lost one: placed again
       } else if (near >= 0) {
         v.dragging = near;  // drag to correct
@@ -250,14 +269,52 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
 
 void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& controls,
                   std::vector<PanelCommand>& out) {
-  if (!s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size())) {
+  // Those the operator said a view cannot see: "2.14 (right)".
+  std::string not_visible;
+  int not_visible_n = 0;
+  for (int c = 0; c < 2; ++c)
+    for (size_t m = 0; m < s.views[c].markers.size() && m < s.marker_names.size(); ++m)
+      if (s.views[c].markers[m].state == 3) {
+        const std::string& name = s.marker_names[m];
+        not_visible += (not_visible.empty() ? "" : ", ") + name.substr(0, name.find(' ')) +
+                       (c == 0 ? " (left)" : " (right)");
+        ++not_visible_n;
+      }
+  const bool asking = !s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size());
+  if (asking) {
     ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view (Shift: exactly)",
                        s.marker_names[static_cast<size_t>(s.next_marker)].c_str(),
                        s.next_camera == 0 ? "left" : "right");
+    ImGui::SameLine();
+    if (needed(s, s.next_marker)) {
+      // N is refused with the reason (LiveFaceTracker), the same as this says.
+      if (key_n_pressed()) out.push_back(MarkNotVisible{s.next_camera, s.next_marker});
+      ImGui::TextDisabled("(needed in both views)");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "The lip parameters, or the head frame they are measured in, need this marker in\n"
+            "both views: turn the camera, or the speaker's head, until this view shows it");
+    } else {
+      if (ImGui::SmallButton("Not visible here (N)") || key_n_pressed())
+        out.push_back(MarkNotVisible{s.next_camera, s.next_marker});
+      mark_control(controls, "Not visible here");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "This view cannot see the marker (past the face's edge, behind the nose): it is\n"
+            "left out here and tracked in the other view only, with no 3D; the lips do not\n"
+            "need it");
+    }
   } else if (s.markers_ready) {
-    ImGui::TextColored({0.5f, 1, 0.5f, 1},
-                       "All markers placed. Drag one to correct it; a red one is lost: click it to "
-                       "place it again.");
+    if (not_visible_n > 0) {
+      ImGui::TextColored({0.5f, 1, 0.5f, 1},
+                         "All markers placed, %d not visible in a view. Drag one to correct it; a "
+                         "red one is lost: click it.",
+                         not_visible_n);
+    } else {
+      ImGui::TextColored({0.5f, 1, 0.5f, 1},
+                         "All markers placed. Drag one to correct it; a red one is lost: click it "
+                         "to place it again.");
+    }
   }
   if (s.simulated) {
     if (ImGui::SmallButton("Place all from the simulated rig"))
@@ -270,6 +327,16 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
   }
   if (ImGui::SmallButton("Clear markers")) out.push_back(ClearMarkers{});
   ImGui::SameLine();
+  if (not_visible_n > 0) {
+    char ask[32];
+    std::snprintf(ask, sizeof ask, "Ask again (%d)", not_visible_n);
+    if (ImGui::SmallButton(ask)) out.push_back(AskAgainNotVisible{});
+    mark_control(controls, "Ask again");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Not visible: %s\nAsk for them again, to click them in those views",
+                        not_visible.c_str());
+    ImGui::SameLine();
+  }
   bool hold = s.hold_pictures;
   if (ImGui::Checkbox("hold (H)", &hold)) out.push_back(HoldPictures{hold});
   mark_control(controls, "hold");
@@ -317,7 +384,8 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
     ImGui::Text("measured v1 %.1f  v2 %.1f  v3 %.1f  v4 %.1f mm", s.measured_lips[0],
                 s.measured_lips[1], s.measured_lips[2], s.measured_lips[3]);
   } else {
-    ImGui::TextDisabled("measured lips: once every marker is placed in both views");
+    ImGui::TextDisabled(
+        "measured lips: once every marker is placed in both views (or not visible)");
   }
   const float w = (ImGui::GetContentRegionAvail().x - 10) / 2;
   view(0, s, views, w, out);

@@ -79,6 +79,15 @@ ReconstructedFrame FaceReconstructor::add(const std::vector<MarkerObservation>& 
   return f;
 }
 
+std::vector<bool> needed_in_both_views(const MarkerSet& set) {
+  std::vector<bool> needed(set.size(), false);
+  for (int i : set.with_role(MarkerRole::kRigid)) needed[static_cast<size_t>(i)] = true;
+  const LipLandmarks l = LipLandmarks::from(set);
+  for (int i : {l.left_corner, l.right_corner, l.upper_lip, l.lower_lip, l.nose, l.chin})
+    needed[static_cast<size_t>(i)] = true;
+  return needed;
+}
+
 std::optional<LipParameters> neutral_lips(const std::vector<std::optional<LipParameters>>& lips,
                                           size_t neutral_frames) {
   LipParameters sum{};

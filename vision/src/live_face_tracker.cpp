@@ -1,12 +1,15 @@
 #include "vision/live_face_tracker.h"
 
+#include <stdexcept>
+
 namespace speechface::vision {
 
 LiveFaceTracker::LiveFaceTracker(const MarkerSet& set, const StereoCalibration& calibration)
     : set_(set),
       recon_(set, calibration),
       calibration_(calibration),
-      trackers_{MarkerTracker(set.size()), MarkerTracker(set.size())} {}
+      trackers_{MarkerTracker(set.size()), MarkerTracker(set.size())},
+      needed_(needed_in_both_views(set)) {}
 
 void LiveFaceTracker::set_calibration(const StereoCalibration& calibration) {
   calibration_ = calibration;
@@ -17,6 +20,31 @@ void LiveFaceTracker::set_calibration(const StereoCalibration& calibration) {
 
 void LiveFaceTracker::place(int camera, int marker, const Vec2& px, const capture::Image& frame) {
   trackers_[camera].place(static_cast<size_t>(marker), px, frame);
+  placement_changed();
+}
+
+void LiveFaceTracker::set_not_visible(int camera, int marker) {
+  if (marker < 0 || static_cast<size_t>(marker) >= set_.size() || camera < 0 || camera > 1)
+    throw std::out_of_range("no such marker or camera");
+  const Marker& m = set_[static_cast<size_t>(marker)];
+  if (needed_[static_cast<size_t>(marker)]) {
+    throw std::invalid_argument(
+        m.fdp + " " + m.prompt + " is needed in both views (" +
+        (m.role == MarkerRole::kRigid ? "the head's motion is taken out with it"
+                                      : "the lip parameters are measured from it") +
+        "): turn the camera, or the speaker's head, until this view shows it, then click it");
+  }
+  trackers_[camera].set_not_visible(static_cast<size_t>(marker));
+  placement_changed();
+}
+
+void LiveFaceTracker::ask_again_not_visible() {
+  for (auto& t : trackers_)
+    for (size_t m = 0; m < set_.size(); ++m)
+      if (t.observations()[m].state == MarkerState::kNotVisible) t.forget(m);
+}
+
+void LiveFaceTracker::placement_changed() {
   if (ready()) {
     recon_ = FaceReconstructor(set_, calibration_);  // a fresh head frame for the new placement
     neutral_set_ = false;

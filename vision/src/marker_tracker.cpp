@@ -17,6 +17,8 @@ const char* to_string(MarkerState s) {
       return "tracking";
     case MarkerState::kLost:
       return "lost";
+    case MarkerState::kNotVisible:
+      return "not_visible";
     default:
       return "invalid";
   }
@@ -76,6 +78,18 @@ void MarkerTracker::place(size_t marker, const Vec2& px, const capture::Image& f
   impl_->templates[marker] = grey(box).clone();
   impl_->offsets[marker] = {px.x - x, px.y - y};
   impl_->obs[marker] = {px, 1.0, MarkerState::kTracking};
+}
+
+void MarkerTracker::set_not_visible(size_t marker) {
+  if (marker >= impl_->obs.size()) throw std::out_of_range("marker index out of range");
+  impl_->templates[marker].release();
+  impl_->obs[marker] = {{}, 0.0, MarkerState::kNotVisible};
+}
+
+void MarkerTracker::forget(size_t marker) {
+  if (marker >= impl_->obs.size()) throw std::out_of_range("marker index out of range");
+  impl_->templates[marker].release();
+  impl_->obs[marker] = {};
 }
 
 namespace {

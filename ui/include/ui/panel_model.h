@@ -32,7 +32,7 @@ struct FoundDeviceLine {
 struct MarkerView {
   float x = 0, y = 0;  // image pixels
   float confidence = 0;
-  int state = 0;  // 0 unplaced, 1 tracking, 2 lost
+  int state = 0;  // 0 unplaced, 1 tracking, 2 lost, 3 not visible in this view
 };
 
 struct CameraImage {
@@ -80,9 +80,10 @@ struct PanelSnapshot {
   // Cameras and markers
   CameraImage views[2];
   std::vector<std::string> marker_names;  // "8.3 left lip corner"
+  std::vector<bool> marker_needed;        // in both views: cannot be marked not visible
   int next_marker = 0;                    // the one the panel asks for
   int next_camera = 0;
-  bool markers_ready = false;  // every marker placed in both views
+  bool markers_ready = false;  // every marker placed (or not visible) in both views
   // The pictures held still for clicking (H): asked for, and in effect (on a
   // slot with a picture from every camera), for so long; clicks go on them, and
   // on release the tracker follows the face through the video it missed.
@@ -147,6 +148,13 @@ struct PlaceMarker {
   float x, y;          // image pixels of the click
   bool exact = false;  // as clicked (Shift held); else moved to the marker's centre nearby
 };
+// The operator says this camera cannot see the marker: not asked for or
+// tracked there (refused, with the reason, for one the lips need in both).
+struct MarkNotVisible {
+  int camera;
+  int marker;
+};
+struct AskAgainNotVisible {};  // those marked not visible are asked for again
 struct HoldPictures {
   bool on;
 };
@@ -216,11 +224,12 @@ struct SetDevicesRunning {
 };
 
 using PanelCommand =
-    std::variant<PlaceMarker, HoldPictures, PlaceAllFromSimulation, ClearMarkers, CaptureNeutral,
-                 StartRecording, StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair,
-                 RunCalibration, UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel,
-                 EvaluateModel, UseDemoModel, StopModelJob, SetLive, SetCausal, SetAudioOut,
-                 OrbitFace, RescanDevices, SetExposureGain, UseDevices, SetDevicesRunning,
-                 ChooseTakes, SetFullscreen>;
+    std::variant<PlaceMarker, MarkNotVisible, AskAgainNotVisible, HoldPictures,
+                 PlaceAllFromSimulation, ClearMarkers, CaptureNeutral, StartRecording,
+                 StopRecording, SetSpeaker, SkipPrompt, CaptureChessboardPair, RunCalibration,
+                 UseSimulatedCalibration, HoldUpChessboard, TrackTakes, TrainModel, EvaluateModel,
+                 UseDemoModel, StopModelJob, SetLive, SetCausal, SetAudioOut, OrbitFace,
+                 RescanDevices, SetExposureGain, UseDevices, SetDevicesRunning, ChooseTakes,
+                 SetFullscreen>;
 
 }  // namespace speechface::ui

@@ -44,6 +44,10 @@ class FaceReconstructor {
   std::optional<HeadFrame> head_;
 };
 
+// The markers the lips are measured from, and the rigid ones the head frame
+// is: each needs both views (true), where the others can be missing.
+std::vector<bool> needed_in_both_views(const MarkerSet& set);
+
 // The neutral face: the mean lips of the first `neutral_frames` frames that have
 // lips (§4: each take starts from a neutral face). Empty when none has.
 std::optional<LipParameters> neutral_lips(const std::vector<std::optional<LipParameters>>& lips,

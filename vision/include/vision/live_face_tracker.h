@@ -1,5 +1,8 @@
 // Tracking live frame pairs for the operator panel: the operator places each
-// marker by clicking it in each view (place()); every new frame pair is
+// marker by clicking it in each view (place()), or says a view cannot see it
+// (set_not_visible(): a cheek or jaw marker past the face's edge from one
+// camera); the markers the lips and the head frame are measured from are
+// needed in both views (needed_in_both_views) and cannot be left out. Every new frame pair is
 // tracked and reconstructed; the lips are measured against a neutral face
 // captured on request (the mean of the next frames) or, until then, the first
 // frames after all markers are placed. Not thread-safe: the vision worker's.
@@ -22,6 +25,11 @@ class LiveFaceTracker {
   void set_calibration(const StereoCalibration& calibration);
   // Places (or re-places) `marker` in `camera` at `px` on `frame`.
   void place(int camera, int marker, const Vec2& px, const capture::Image& frame);
+  // Marks `marker` as one `camera` cannot see; it is no longer asked for there.
+  // Throws, saying what to do, for a marker needed in both views.
+  void set_not_visible(int camera, int marker);
+  // The markers marked not visible are asked for again.
+  void ask_again_not_visible();
   void clear();
   // Tracks a frame pair; a camera without a frame this time passes nullptr.
   void track(const capture::Image* left, const capture::Image* right);
@@ -32,7 +40,8 @@ class LiveFaceTracker {
     return trackers_[camera].observations();
   }
   // The marker (and camera) the operator should place next: markers in order,
-  // each in the left view then the right. False when all are placed.
+  // each in the left view then the right. False when all are placed (or not
+  // visible).
   bool next_to_place(int& marker, int& camera) const;
   bool ready() const;
   // v1..v4 minus the neutral face, of the last tracked pair.
@@ -40,10 +49,13 @@ class LiveFaceTracker {
   bool neutral_captured() const { return neutral_set_; }
 
  private:
+  void placement_changed();
+
   MarkerSet set_;
   FaceReconstructor recon_;
   StereoCalibration calibration_;
   MarkerTracker trackers_[2];
+  std::vector<bool> needed_;  // in both views (needed_in_both_views)
   std::optional<LipParameters> lips_;
   LipParameters neutral_{};
   bool neutral_set_ = false;

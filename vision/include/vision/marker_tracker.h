@@ -11,7 +11,9 @@
 // confidence falls below `lost_below`, or when the best match lies on the
 // border of the window (it moved further than the window allows, and a
 // look-alike may be what matched); a lost marker is never moved again until it
-// is placed again. Colour frames are matched on their grey image.
+// is placed again. A marker the operator says this camera cannot see (behind
+// the nose, past the jaw's edge) is not visible: never tracked in this camera,
+// until it is placed. Colour frames are matched on their grey image.
 // Not thread-safe: one tracker per camera, used by one thread.
 #pragma once
 
@@ -23,7 +25,13 @@
 
 namespace speechface::vision {
 
-enum class MarkerState : int { kInvalid = 0, kUnplaced = 1, kTracking = 2, kLost = 3 };
+enum class MarkerState : int {
+  kInvalid = 0,
+  kUnplaced = 1,
+  kTracking = 2,
+  kLost = 3,
+  kNotVisible = 4
+};
 const char* to_string(MarkerState s);
 
 struct TrackerOptions {
@@ -51,6 +59,10 @@ class MarkerTracker {
   // Places (or re-places) a marker at `px` in `frame`, taking its template there.
   // Throws when the template would leave the image.
   void place(size_t marker, const Vec2& px, const capture::Image& frame);
+  // Marks a marker as one this camera cannot see; placing it undoes that.
+  void set_not_visible(size_t marker);
+  // Unplaced again: to be placed, or marked not visible, anew.
+  void forget(size_t marker);
   // Tracks every placed, not lost marker into `frame`.
   void track(const capture::Image& frame);
 
