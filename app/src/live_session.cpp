@@ -217,8 +217,10 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
       last = slot.index;
     }
     std::deque<ui::PanelCommand> commands;
+    bool calibrated = false;  // the cameras' own calibration: a guide for the clicks
     {
       std::lock_guard lock(mutex_);
+      calibrated = calibrated_;
       commands.swap(vision_commands_);
       if (pending_calibration_) {
         tracker_->set_calibration(*pending_calibration_);
@@ -332,7 +334,11 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
       for (int c = 0; c < 2; ++c)  // outside the lock: the panel thread waits for none of it
         if (slot.has_frame[c]) channels[c] = to_texture_layout(slot.frames[c].image, copied[c]);
     }
+    std::vector<vision::Vec2> guide[2];
+    if (int m = 0, c = 0; calibrated && tracker_->next_to_place(m, c))
+      guide[c] = tracker_->guide(c, m);
     std::lock_guard lock(mutex_);
+    for (int c = 0; c < 2; ++c) guide_[c] = std::move(guide[c]);
     for (int c = 0; c < 2; ++c) {
       if (!slot.has_frame[c]) continue;
       if (fresh) {  // held, the panel keeps the pictures it has

@@ -181,6 +181,7 @@ class LiveSession {
   uint64_t img_version_[2] = {0, 0};
   std::vector<vision::MarkerObservation> observations_[2];
   std::vector<vision::Vec2> truth_[2];  // the simulated rig's marker pixels in those pictures
+  std::vector<vision::Vec2> guide_[2];  // where the marker asked for can be (calibrated only)
   std::map<int, std::set<int>> sim_cycles_used_;  // sentence → sayings recorded (simulated rig)
   TakeStartMarkers take_start_;  // the markers on the first pair of the take being recorded
   std::optional<vision::LipParameters> measured_;

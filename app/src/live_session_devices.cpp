@@ -107,6 +107,7 @@ void LiveSession::close_capture() {
       ++img_version_[c];
       observations_[c].clear();
       truth_[c].clear();
+      guide_[c].clear();
     }
     measured_.reset();
   }

@@ -89,6 +89,9 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
                            : o.state == vision::MarkerState::kNotVisible ? 3
                                                                          : 0});
     }
+    v.guide.clear();
+    for (const auto& p : guide_[c])
+      v.guide.push_back({static_cast<float>(p.x), static_cast<float>(p.y)});
     v.truth.clear();
     for (const auto& t : truth_[c])
       v.truth.push_back({static_cast<float>(t.x), static_cast<float>(t.y), 1, 1});

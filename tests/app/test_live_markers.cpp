@@ -150,5 +150,47 @@ TEST(LiveMarkers, ARestlessHeadThatMovedBeyondTheSearchWhileHeldIsFollowed) {
   EXPECT_EQ(snap.message.find("held longer"), std::string::npos) << snap.message;
 }
 
+// The least distance from a point to the guide's polyline, in pixels.
+double distance_to_guide(const std::vector<ui::ImagePoint>& g, const ui::MarkerView& p) {
+  double best = INFINITY;
+  for (size_t i = 0; i + 1 < g.size(); ++i) {
+    const double dx = g[i + 1].x - g[i].x, dy = g[i + 1].y - g[i].y;
+    const double t =
+        std::clamp(((p.x - g[i].x) * dx + (p.y - g[i].y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    best = std::min(best, std::hypot(g[i].x + t * dx - p.x, g[i].y + t * dy - p.y));
+  }
+  return best;
+}
+
+// Placing a marker in the left view, the right view shows where it can be
+// (calibrated cameras: the simulated rig's): the marker is on that curve, and
+// the next marker (forehead left, 11.2) is well off it.
+TEST(LiveMarkers, TheSecondViewShowsWhereTheMarkerAskedForCanBe) {
+  app::LiveSession session(quiet_simulated_rig("live-guide"));
+  ui::PanelSnapshot snap = wait_for(session, both_pictures, 60s);
+  ASSERT_TRUE(both_pictures(snap)) << "no pictures from the simulated rig";
+  EXPECT_TRUE(snap.views[0].guide.empty() && snap.views[1].guide.empty());
+  const ui::PanelSnapshot held = hold_pictures(session);  // truth and pictures agree
+  ASSERT_TRUE(held.pictures_held);
+  const ui::MarkerView& forehead = held.views[0].truth[0];
+  session.handle(ui::PlaceMarker{0, 0, forehead.x, forehead.y, true});
+  snap = wait_for(
+      session,
+      [](const ui::PanelSnapshot& s) { return s.next_camera == 1 && s.views[1].guide.size() > 10; },
+      5s);
+  ASSERT_EQ(snap.next_camera, 1);
+  ASSERT_GT(snap.views[1].guide.size(), 10u) << "no guide in the right view";
+  EXPECT_TRUE(snap.views[0].guide.empty());
+  EXPECT_LT(distance_to_guide(snap.views[1].guide, held.views[1].truth[0]), 0.5);
+  EXPECT_GT(distance_to_guide(snap.views[1].guide, held.views[1].truth[1]), 5.0);
+  // Placed there too, the next (11.2 in the left view) has no guide yet.
+  const ui::MarkerView& there = held.views[1].truth[0];
+  session.handle(ui::PlaceMarker{1, 0, there.x, there.y, true});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.next_marker == 1; }, 5s);
+  ASSERT_EQ(snap.next_marker, 1);
+  EXPECT_TRUE(snap.views[0].guide.empty() && snap.views[1].guide.empty());
+}
+
 }  // namespace
 }  // namespace speechface

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -145,6 +146,48 @@ TEST(Triangulation, ExactPointsComeBackExactly) {
     EXPECT_NEAR((t.point_in_left_cam - p).norm(), 0.0, 1e-3);
     EXPECT_LT(t.residual_px, 1e-3);
   }
+}
+
+// The least distance from q to the polyline through `curve`.
+double distance_to_curve(const std::vector<Vec2>& curve, const Vec2& q) {
+  double best = INFINITY;
+  for (size_t i = 0; i + 1 < curve.size(); ++i) {
+    const Vec2 a = curve[i], b = curve[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double t =
+        std::clamp(((q.x - a.x) * dx + (q.y - a.y) * dy) / (dx * dx + dy * dy + 1e-12), 0.0, 1.0);
+    best = std::min(best, std::hypot(a.x + t * dx - q.x, a.y + t * dy - q.y));
+  }
+  return best;
+}
+
+// The curve the panel draws to help find a marker in the second view: a point
+// seen in one camera is on it in the other (the lens' distortion included), at
+// any depth, and a point 8 mm above it is not.
+TEST(Triangulation, APointIsOnTheEpipolarCurveOfItsImageInTheOtherCamera) {
+  const VirtualRig rig(MarkerSet::load(test::assets_dir() / "markers/mpeg4_27.csv"));
+  const StereoCalibration& c = rig.calibration();
+  ASSERT_NE(c.left.distortion[0], 0.0);  // a bent curve, not a straight line
+  for (const Vec3 p :
+       {Vec3{0, 0, 500}, Vec3{60, -50, 450}, Vec3{-80, 70, 700}, Vec3{20, 10, 300}}) {
+    const Vec3 above{p.x, p.y - 8, p.z};
+    const Vec2 l = project(c.left, p), r = project(c.right, c.right_from_left * p);
+    const std::vector<Vec2> in_right = epipolar_curve(c, 0, l);
+    ASSERT_GE(in_right.size(), 10u);
+    EXPECT_LT(distance_to_curve(in_right, r), 0.3) << p.x << " " << p.y << " " << p.z;
+    EXPECT_GT(distance_to_curve(in_right, project(c.right, c.right_from_left * above)), 3.0);
+    const std::vector<Vec2> in_left = epipolar_curve(c, 1, r);
+    ASSERT_GE(in_left.size(), 10u);
+    EXPECT_LT(distance_to_curve(in_left, l), 0.3) << p.x << " " << p.y << " " << p.z;
+    EXPECT_GT(distance_to_curve(in_left, project(c.left, above)), 3.0);
+    for (const Vec2& q : in_right) {  // inside the picture
+      EXPECT_GE(q.x, 0);
+      EXPECT_LT(q.x, c.right.width);
+      EXPECT_GE(q.y, 0);
+      EXPECT_LT(q.y, c.right.height);
+    }
+  }
+  EXPECT_THROW(epipolar_curve(c, 2, {0, 0}), std::invalid_argument);
 }
 
 }  // namespace

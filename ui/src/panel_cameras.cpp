@@ -2,7 +2,8 @@
 // placement by click (the panel asks for each marker in turn, in both views),
 // drag to correct, a lost marker placed again with one click; N (or the button)
 // says the view cannot see the marker asked for, or the lost one under the
-// mouse, and Ask again undoes that. The wheel zooms
+// mouse, and Ask again undoes that. On calibrated cameras a thin yellow curve
+// shows where the marker asked for can be in the second view. The wheel zooms
 // a view about the mouse and the right button drags it; the other view follows. A loupe shows the
 // picture around the mouse at full resolution and more while placing; a click
 // goes to the marker's centre nearby unless Shift is held.
@@ -223,6 +224,16 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
       v.labels.push_back({m, r});
       break;
     }
+  }
+  // Where the marker asked for in this view can be, from where the other view
+  // has it (calibrated cameras only): it lies on this curve,
+  // drawn over the labels.
+  if (!s.markers_ready && s.next_camera == c && img.guide.size() >= 2) {
+    std::vector<ImVec2> line;
+    line.reserve(img.guide.size());
+    for (const ImagePoint& g : img.guide) line.push_back(on_screen(g.x, g.y));
+    dl->AddPolyline(line.data(), static_cast<int>(line.size()), IM_COL32(255, 220, 80, 140), 0,
+                    1.0f);
   }
   char tip[200] = "";
   const bool near_lost = near >= 0 && img.markers[static_cast<size_t>(near)].state == 2;

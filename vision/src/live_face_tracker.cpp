@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "vision/stereo_geometry.h"
+
 namespace speechface::vision {
 
 LiveFaceTracker::LiveFaceTracker(const MarkerSet& set, const StereoCalibration& calibration)
@@ -78,6 +80,14 @@ bool LiveFaceTracker::next_to_place(int& marker, int& camera) const {
     }
   }
   return false;
+}
+
+std::vector<Vec2> LiveFaceTracker::guide(int camera, int marker) const {
+  if (camera < 0 || camera > 1 || marker < 0 || static_cast<size_t>(marker) >= set_.size())
+    return {};
+  const MarkerObservation& o = trackers_[1 - camera].observations()[static_cast<size_t>(marker)];
+  if (o.state != MarkerState::kTracking) return {};
+  return epipolar_curve(calibration_, 1 - camera, o.px);
 }
 
 bool LiveFaceTracker::ready() const {

@@ -116,4 +116,31 @@ Triangulation triangulate(const StereoCalibration& calib, const Vec2& left_px,
   return triangulate(calib, std::vector<Vec2>{left_px}, std::vector<Vec2>{right_px}).front();
 }
 
+std::vector<Vec2> epipolar_curve(const StereoCalibration& calib, int from, const Vec2& px,
+                                 double near_mm, double far_mm, int points) {
+  if (from != 0 && from != 1) throw std::invalid_argument("epipolar curve: camera 0 or 1");
+  if (!(near_mm > 0 && far_mm > near_mm) || points < 2)
+    throw std::invalid_argument("epipolar curve: 0 < near < far and two points or more");
+  const CameraIntrinsics& a = from == 0 ? calib.left : calib.right;
+  const CameraIntrinsics& b = from == 0 ? calib.right : calib.left;
+  const Rigid3 b_from_a = from == 0 ? calib.right_from_left : calib.right_from_left.inverse();
+  const cv::Point2d n = normalised(a, {px}).front();
+  // Even in inverse depth, which is even along the line in the other image.
+  std::vector<Vec3> along;
+  for (int i = 0; i < points; ++i) {
+    const double w = static_cast<double>(i) / (points - 1);
+    const double z = 1.0 / (1.0 / near_mm + w * (1.0 / far_mm - 1.0 / near_mm));
+    const Vec3 p = b_from_a * Vec3{n.x * z, n.y * z, z};
+    if (p.z <= 0) continue;
+    // Far outside the picture a lens model can fold points back into it.
+    const double u = b.fx * p.x / p.z + b.cx, v = b.fy * p.y / p.z + b.cy;
+    if (u > -0.25 * b.width && u < 1.25 * b.width && v > -0.25 * b.height && v < 1.25 * b.height)
+      along.push_back(p);
+  }
+  std::vector<Vec2> curve;
+  for (const Vec2& q : project(b, along))
+    if (q.x >= 0 && q.y >= 0 && q.x < b.width && q.y < b.height) curve.push_back(q);
+  return curve;
+}
+
 }  // namespace speechface::vision

@@ -35,6 +35,10 @@ struct MarkerView {
   int state = 0;  // 0 unplaced, 1 tracking, 2 lost, 3 not visible in this view
 };
 
+struct ImagePoint {
+  float x = 0, y = 0;  // image pixels
+};
+
 struct CameraImage {
   int width = 0, height = 0;
   // Rows of width × channels bytes: grey (1 channel) or RGBA (4); valid
@@ -44,6 +48,9 @@ struct CameraImage {
   uint64_t version = 0;  // changes when the picture does
   std::vector<MarkerView> markers;
   std::vector<MarkerView> truth;  // the simulated rig's true marker centres (else empty)
+  // Calibrated, and the marker asked for in this view placed in the other:
+  // where it can be here (its epipolar curve there), near to far; else empty.
+  std::vector<ImagePoint> guide;
 };
 
 struct TakeLine {

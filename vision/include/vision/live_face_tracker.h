@@ -43,6 +43,9 @@ class LiveFaceTracker {
   // each in the left view then the right. False when all are placed (or not
   // visible).
   bool next_to_place(int& marker, int& camera) const;
+  // Where `marker` can be in `camera`: the epipolar curve of its position in
+  // the other camera (stereo_geometry.h); empty unless tracked there.
+  std::vector<Vec2> guide(int camera, int marker) const;
   bool ready() const;
   // v1..v4 minus the neutral face, of the last tracked pair.
   std::optional<LipParameters> lips() const { return lips_; }

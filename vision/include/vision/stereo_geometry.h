@@ -27,4 +27,11 @@ std::vector<Triangulation> triangulate(const StereoCalibration& calib,
                                        const std::vector<Vec2>& left_px,
                                        const std::vector<Vec2>& right_px);
 
+// Where a point seen at `px` in camera `from` (0 left, 1 right) can be in the
+// other camera: its epipolar line, bent by the other lens' distortion, as
+// points from near to far along the ray (`near_mm` to `far_mm`, evenly in the
+// image), those inside the other camera's picture only.
+std::vector<Vec2> epipolar_curve(const StereoCalibration& calib, int from, const Vec2& px,
+                                 double near_mm = 150, double far_mm = 5000, int points = 48);
+
 }  // namespace speechface::vision
