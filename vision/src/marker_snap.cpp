@@ -19,17 +19,15 @@ double vertex(double a, double b, double c) {
 
 std::optional<Vec2> snap_to_marker(const capture::Image& frame, const Vec2& click,
                                    const SnapOptions& o) {
-  cv::Mat storage;
-  const cv::Mat grey = detail::grey_of(frame, storage);
   const double r = o.marker_radius_px;
   const int margin = static_cast<int>(std::ceil(o.search_radius_px + 3 * 2 * r)) + 1;
   const int cx = static_cast<int>(std::lround(click.x)),
             cy = static_cast<int>(std::lround(click.y));
   const cv::Rect roi = cv::Rect(cx - margin, cy - margin, 2 * margin + 1, 2 * margin + 1) &
-                       cv::Rect(0, 0, grey.cols, grey.rows);
+                       cv::Rect(0, 0, frame.width, frame.height);
   if (roi.width < 3 || roi.height < 3) return std::nullopt;
-  cv::Mat patch, centre, surround;
-  grey(roi).convertTo(patch, CV_32F);
+  cv::Mat storage, patch, centre, surround;
+  detail::grey_of(frame, roi, storage).convertTo(patch, CV_32F);
   cv::GaussianBlur(patch, centre, cv::Size(), 0.5 * r, 0.5 * r, cv::BORDER_REPLICATE);
   cv::GaussianBlur(patch, surround, cv::Size(), 2.0 * r, 2.0 * r, cv::BORDER_REPLICATE);
   const cv::Mat dog = centre - surround;
