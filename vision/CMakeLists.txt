@@ -11,6 +11,7 @@ add_module(vision
     src/marker_init.cpp
     src/marker_set.cpp
     src/marker_snap.cpp
+    src/marker_suggestion.cpp
     src/marker_tracker.cpp
     src/stereo_calibration.cpp
     src/stereo_geometry.cpp

@@ -335,10 +335,17 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
         if (slot.has_frame[c]) channels[c] = to_texture_layout(slot.frames[c].image, copied[c]);
     }
     std::vector<vision::Vec2> guide[2];
-    if (int m = 0, c = 0; calibrated && tracker_->next_to_place(m, c))
+    std::optional<vision::Vec2> suggestion[2];
+    if (int m = 0, c = 0; calibrated && tracker_->next_to_place(m, c)) {
       guide[c] = tracker_->guide(c, m);
+      if (slot.has_frame[c] && !guide[c].empty())
+        suggestion[c] = tracker_->suggestion(c, m, slot.frames[c].image);
+    }
     std::lock_guard lock(mutex_);
-    for (int c = 0; c < 2; ++c) guide_[c] = std::move(guide[c]);
+    for (int c = 0; c < 2; ++c) {
+      guide_[c] = std::move(guide[c]);
+      suggestion_[c] = suggestion[c];
+    }
     for (int c = 0; c < 2; ++c) {
       if (!slot.has_frame[c]) continue;
       if (fresh) {  // held, the panel keeps the pictures it has

@@ -182,6 +182,7 @@ class LiveSession {
   std::vector<vision::MarkerObservation> observations_[2];
   std::vector<vision::Vec2> truth_[2];  // the simulated rig's marker pixels in those pictures
   std::vector<vision::Vec2> guide_[2];  // where the marker asked for can be (calibrated only)
+  std::optional<vision::Vec2> suggestion_[2];     // and where it is found on that curve
   std::map<int, std::set<int>> sim_cycles_used_;  // sentence → sayings recorded (simulated rig)
   TakeStartMarkers take_start_;  // the markers on the first pair of the take being recorded
   std::optional<vision::LipParameters> measured_;

@@ -108,6 +108,7 @@ void LiveSession::close_capture() {
       observations_[c].clear();
       truth_[c].clear();
       guide_[c].clear();
+      suggestion_[c].reset();
     }
     measured_.reset();
   }

@@ -92,6 +92,10 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     v.guide.clear();
     for (const auto& p : guide_[c])
       v.guide.push_back({static_cast<float>(p.x), static_cast<float>(p.y)});
+    v.suggestion.reset();
+    if (suggestion_[c])
+      v.suggestion = ui::ImagePoint{static_cast<float>(suggestion_[c]->x),
+                                    static_cast<float>(suggestion_[c]->y)};
     v.truth.clear();
     for (const auto& t : truth_[c])
       v.truth.push_back({static_cast<float>(t.x), static_cast<float>(t.y), 1, 1});

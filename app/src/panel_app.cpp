@@ -61,16 +61,21 @@ void write_state(const std::string& path, const ui::PanelSnapshot& s,
                         {"y", l.rect.y},
                         {"w", l.rect.w},
                         {"h", l.rect.h}});
-    j["views"].push_back({{"x", v.rect.x},
-                          {"y", v.rect.y},
-                          {"w", v.rect.w},
-                          {"h", v.rect.h},
-                          {"scale", v.scale},
-                          {"image_x0", v.image_x0},
-                          {"image_y0", v.image_y0},
-                          {"image_width", s.views[c].width},
-                          {"image_height", s.views[c].height},
-                          {"labels", labels}});
+    j["views"].push_back(
+        {{"x", v.rect.x},
+         {"y", v.rect.y},
+         {"w", v.rect.w},
+         {"h", v.rect.h},
+         {"scale", v.scale},
+         {"image_x0", v.image_x0},
+         {"image_y0", v.image_y0},
+         {"image_width", s.views[c].width},
+         {"image_height", s.views[c].height},
+         {"labels", labels},
+         {"guide_points", s.views[c].guide.size()},
+         {"suggestion", s.views[c].suggestion ? nlohmann::json{{"x", s.views[c].suggestion->x},
+                                                               {"y", s.views[c].suggestion->y}}
+                                              : nlohmann::json()}});
     nlohmann::json m = nlohmann::json::array();
     for (const auto& mk : s.views[c].markers)
       m.push_back({{"state", mk.state}, {"x", mk.x}, {"y", mk.y}, {"confidence", mk.confidence}});

@@ -164,7 +164,8 @@ double distance_to_guide(const std::vector<ui::ImagePoint>& g, const ui::MarkerV
 
 // Placing a marker in the left view, the right view shows where it can be
 // (calibrated cameras: the simulated rig's): the marker is on that curve, and
-// the next marker (forehead left, 11.2) is well off it.
+// the next marker (forehead left, 11.2) is well off it. From the second
+// marker on, the right view also circles the marker found on the curve.
 TEST(LiveMarkers, TheSecondViewShowsWhereTheMarkerAskedForCanBe) {
   app::LiveSession session(quiet_simulated_rig("live-guide"));
   ui::PanelSnapshot snap = wait_for(session, both_pictures, 60s);
@@ -183,6 +184,7 @@ TEST(LiveMarkers, TheSecondViewShowsWhereTheMarkerAskedForCanBe) {
   EXPECT_TRUE(snap.views[0].guide.empty());
   EXPECT_LT(distance_to_guide(snap.views[1].guide, held.views[1].truth[0]), 0.5);
   EXPECT_GT(distance_to_guide(snap.views[1].guide, held.views[1].truth[1]), 5.0);
+  EXPECT_FALSE(snap.views[1].suggestion) << "the first marker: nothing yet tells how far it is";
   // Placed there too, the next (11.2 in the left view) has no guide yet.
   const ui::MarkerView& there = held.views[1].truth[0];
   session.handle(ui::PlaceMarker{1, 0, there.x, there.y, true});
@@ -190,6 +192,16 @@ TEST(LiveMarkers, TheSecondViewShowsWhereTheMarkerAskedForCanBe) {
       session, [](const ui::PanelSnapshot& s) { return s.next_marker == 1; }, 5s);
   ASSERT_EQ(snap.next_marker, 1);
   EXPECT_TRUE(snap.views[0].guide.empty() && snap.views[1].guide.empty());
+  // 11.2 placed in the left view: the right view has it circled, where it is.
+  const ui::MarkerView& left = held.views[0].truth[1];
+  session.handle(ui::PlaceMarker{0, 1, left.x, left.y, true});
+  snap = wait_for(
+      session, [](const ui::PanelSnapshot& s) { return s.views[1].suggestion.has_value(); }, 5s);
+  ASSERT_TRUE(snap.views[1].suggestion) << "11.2 was not found in the right view";
+  EXPECT_LT(std::hypot(snap.views[1].suggestion->x - held.views[1].truth[1].x,
+                       snap.views[1].suggestion->y - held.views[1].truth[1].y),
+            1.0);
+  EXPECT_FALSE(snap.views[0].suggestion);
 }
 
 }  // namespace

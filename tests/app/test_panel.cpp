@@ -481,6 +481,31 @@ TEST(Panel, OperatorClicksMarkersIntoPlace) {
   EXPECT_EQ(s["next_marker"], 7);
   EXPECT_EQ(s["next_camera"], 0);
   EXPECT_FALSE(s["controls"].contains("Ask again"));
+  // 9.1 clicked in the left view, the right view circles it, on its curve, and
+  // Enter places it there.
+  {
+    const json& t = s["truth"][0][7];
+    const auto [x, y] = screen_of(s, 0, t["x"].get<double>(), t["y"].get<double>());
+    xdotool("mousemove --window " + win + " " + std::to_string(x) + " " + std::to_string(y) +
+            " sleep 0.1 click 1");
+  }
+  s = wait_for_state(
+      state,
+      [](const json& j) { return j["next_camera"] == 1 && !j["views"][1]["suggestion"].is_null(); },
+      5s);
+  ASSERT_FALSE(s["views"][1]["suggestion"].is_null()) << "nothing circled in the right view";
+  EXPECT_GT(s["views"][1]["guide_points"].get<int>(), 10);
+  EXPECT_LT(
+      std::hypot(
+          s["views"][1]["suggestion"]["x"].get<double>() - s["truth"][1][7]["x"].get<double>(),
+          s["views"][1]["suggestion"]["y"].get<double>() - s["truth"][1][7]["y"].get<double>()),
+      1.0);
+  xdotool("key --window " + win + " Return");
+  s = wait_for_state(
+      state, [](const json& j) { return j["markers"][1][7]["state"] == 1; }, 5s);
+  ASSERT_EQ(s["markers"][1][7]["state"], 1) << "Enter did not place 9.1 in the right view";
+  EXPECT_LT(distance_to_truth(s, 1, 7), 1.0);
+  EXPECT_EQ(s["next_marker"], 8);
   panel.kill(SIGTERM);
   EXPECT_EQ(panel.wait(), 0) << "the panel did not close cleanly; see " << (dir / "panel.log");
 }

@@ -9,6 +9,7 @@
 #include "bench_ratio.h"
 #include "test_paths.h"
 #include "vision/face_reconstruction.h"
+#include "vision/marker_suggestion.h"
 #include "vision/marker_tracker.h"
 #include "vision/virtual_rig.h"
 
@@ -107,12 +108,35 @@ void BM_Baseline_CopyFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_Baseline_CopyFrame)->Unit(benchmark::kMillisecond);
 
+// The second view's suggestion the panel computes every frame while a marker
+// is asked for (here the lower lip centre, 8.2, with every other marker placed
+// in both views: the head pose and the search along the ray).
+void BM_SuggestInSecondView(benchmark::State& state) {
+  Scene& s = scene();
+  const MarkerSet& set = s.rig.markers();
+  std::vector<MarkerObservation> views[2];
+  for (int c = 0; c < 2; ++c)
+    for (size_t i = 0; i < set.size(); ++i)
+      views[c].push_back({s.start[c][i], 1.0, MarkerState::kTracking});
+  const int lip = set.index_of("8.2");
+  views[1][static_cast<size_t>(lip)] = {};
+  for (auto _ : state) {
+    auto p = suggest_in_second_view(set, s.rig.calibration(), views[0], views[1], 1, lip,
+                                    s.frames[1][0]);
+    benchmark::DoNotOptimize(p);
+  }
+}
+BENCHMARK(BM_SuggestInSecondView)->Unit(benchmark::kMillisecond);
+
 const bool kRatios = [] {
   bench::report_ratio("track+triangulate / two frames to grey", "BM_TrackAndTriangulate27Markers",
                       "BM_Baseline_TwoFramesToGrey", "tracking under 3 ms a frame pair");
   bench::report_ratio("virtual camera frame / frame copy", "BM_RenderVirtualFrame",
                       "BM_Baseline_CopyFrame",
                       "none: the simulated rig's cost on the live machine");
+  bench::report_ratio("second view's suggestion / track+triangulate", "BM_SuggestInSecondView",
+                      "BM_TrackAndTriangulate27Markers",
+                      "well under 1: computed beside the tracking while placing");
   return true;
 }();
 

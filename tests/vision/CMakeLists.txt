@@ -5,6 +5,6 @@ target_include_directories(speechface_opencv_reference SYSTEM PRIVATE ${OpenCV_I
 target_link_libraries(speechface_opencv_reference PRIVATE ${OpenCV_LIBS})
 
 speechface_test(vision_tests
-  SOURCES test_calibration.cpp test_tracking.cpp test_virtual_camera.cpp test_virtual_chessboard.cpp
+  SOURCES test_calibration.cpp test_marker_suggestion.cpp test_tracking.cpp test_virtual_camera.cpp test_virtual_chessboard.cpp
   LIBS speechface::vision speechface_opencv_reference ${OpenCV_LIBS})
 target_include_directories(vision_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

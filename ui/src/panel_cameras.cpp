@@ -60,6 +60,12 @@ bool key_n_pressed() {
   return !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('N', false);
 }
 
+bool key_enter_pressed() {
+  return !ImGui::GetIO().WantTextInput &&
+         (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) ||
+          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter), false));
+}
+
 ImU32 marker_colour(bool lost) {
   return lost ? IM_COL32(255, 60, 60, 255) : IM_COL32(80, 255, 120, 220);
 }
@@ -234,6 +240,13 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
     for (const ImagePoint& g : img.guide) line.push_back(on_screen(g.x, g.y));
     dl->AddPolyline(line.data(), static_cast<int>(line.size()), IM_COL32(255, 220, 80, 140), 0,
                     1.0f);
+    if (img.suggestion) {  // the marker found there: Enter places it
+      const ImVec2 p = on_screen(img.suggestion->x, img.suggestion->y);
+      dl->AddCircle(p, 9.0f, IM_COL32(255, 220, 80, 255), 16, 2.0f);
+      const ImVec2 t = ImGui::CalcTextSize("Enter"), at{p.x + 11, p.y - 18};
+      dl->AddRectFilled({at.x - 1, at.y}, {at.x + t.x + 1, at.y + t.y}, IM_COL32(0, 0, 0, 170));
+      dl->AddText(at, IM_COL32(255, 220, 80, 255), "Enter");
+    }
   }
   char tip[200] = "";
   const bool near_lost = near >= 0 && img.markers[static_cast<size_t>(near)].state == 2;
@@ -293,9 +306,13 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
       }
   const bool asking = !s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size());
   if (asking) {
-    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view (Shift: exactly)",
+    const std::optional<ImagePoint>& found = s.views[s.next_camera].suggestion;
+    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view (%s)",
                        s.marker_names[static_cast<size_t>(s.next_marker)].c_str(),
-                       s.next_camera == 0 ? "left" : "right");
+                       s.next_camera == 0 ? "left" : "right",
+                       found ? "Enter: where it is circled" : "Shift: exactly");
+    if (found && key_enter_pressed())
+      out.push_back(PlaceMarker{s.next_camera, s.next_marker, found->x, found->y, true});
     ImGui::SameLine();
     if (needed(s, s.next_marker)) {
       // N is refused with the reason (LiveFaceTracker), the same as this says.

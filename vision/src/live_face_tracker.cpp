@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "vision/marker_suggestion.h"
 #include "vision/stereo_geometry.h"
 
 namespace speechface::vision {
@@ -88,6 +89,12 @@ std::vector<Vec2> LiveFaceTracker::guide(int camera, int marker) const {
   const MarkerObservation& o = trackers_[1 - camera].observations()[static_cast<size_t>(marker)];
   if (o.state != MarkerState::kTracking) return {};
   return epipolar_curve(calibration_, 1 - camera, o.px);
+}
+
+std::optional<Vec2> LiveFaceTracker::suggestion(int camera, int marker,
+                                                const capture::Image& frame) const {
+  return suggest_in_second_view(set_, calibration_, trackers_[0].observations(),
+                                trackers_[1].observations(), camera, marker, frame);
 }
 
 bool LiveFaceTracker::ready() const {

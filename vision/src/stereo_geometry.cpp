@@ -57,6 +57,11 @@ void project_with_jacobian(const CameraIntrinsics& c, const cv::Matx33d& R, cons
 
 }  // namespace
 
+Vec3 viewing_ray(const CameraIntrinsics& camera, const Vec2& px) {
+  const cv::Point2d n = normalised(camera, {px}).front();
+  return {n.x, n.y, 1.0};
+}
+
 std::vector<Triangulation> triangulate(const StereoCalibration& calib,
                                        const std::vector<Vec2>& left_px,
                                        const std::vector<Vec2>& right_px) {
@@ -124,13 +129,13 @@ std::vector<Vec2> epipolar_curve(const StereoCalibration& calib, int from, const
   const CameraIntrinsics& a = from == 0 ? calib.left : calib.right;
   const CameraIntrinsics& b = from == 0 ? calib.right : calib.left;
   const Rigid3 b_from_a = from == 0 ? calib.right_from_left : calib.right_from_left.inverse();
-  const cv::Point2d n = normalised(a, {px}).front();
+  const Vec3 ray = viewing_ray(a, px);
   // Even in inverse depth, which is even along the line in the other image.
   std::vector<Vec3> along;
   for (int i = 0; i < points; ++i) {
     const double w = static_cast<double>(i) / (points - 1);
     const double z = 1.0 / (1.0 / near_mm + w * (1.0 / far_mm - 1.0 / near_mm));
-    const Vec3 p = b_from_a * Vec3{n.x * z, n.y * z, z};
+    const Vec3 p = b_from_a * (ray * z);
     if (p.z <= 0) continue;
     // Far outside the picture a lens model can fold points back into it.
     const double u = b.fx * p.x / p.z + b.cx, v = b.fy * p.y / p.z + b.cy;

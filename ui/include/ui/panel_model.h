@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -51,6 +52,8 @@ struct CameraImage {
   // Calibrated, and the marker asked for in this view placed in the other:
   // where it can be here (its epipolar curve there), near to far; else empty.
   std::vector<ImagePoint> guide;
+  // There, the marker found on that curve, for Enter to place (exactly).
+  std::optional<ImagePoint> suggestion;
 };
 
 struct TakeLine {

@@ -46,6 +46,9 @@ class LiveFaceTracker {
   // Where `marker` can be in `camera`: the epipolar curve of its position in
   // the other camera (stereo_geometry.h); empty unless tracked there.
   std::vector<Vec2> guide(int camera, int marker) const;
+  // Where `marker` is in `camera`'s `frame`, from where the other camera has
+  // it (marker_suggestion.h); empty when not found.
+  std::optional<Vec2> suggestion(int camera, int marker, const capture::Image& frame) const;
   bool ready() const;
   // v1..v4 minus the neutral face, of the last tracked pair.
   std::optional<LipParameters> lips() const { return lips_; }

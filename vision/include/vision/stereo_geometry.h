@@ -13,6 +13,10 @@ Vec2 project(const CameraIntrinsics& camera, const Vec3& point_in_cam);
 // Many points in one call (a single OpenCV call is ~100 µs whatever its size).
 std::vector<Vec2> project(const CameraIntrinsics& camera, const std::vector<Vec3>& points_in_cam);
 
+// The ray through a pixel, lens distortion removed: its direction in the
+// camera's frame, scaled to z = 1.
+Vec3 viewing_ray(const CameraIntrinsics& camera, const Vec2& px);
+
 struct Triangulation {
   Vec3 point_in_left_cam;
   double residual_px = 0;  // RMS over the two views of the reprojection distance
