@@ -182,32 +182,21 @@ bool LiveSession::may_change_devices(const std::string& why_not) {
 }
 
 void LiveSession::handle(const ui::PanelCommand& command) {
+  const auto to_vision_worker = [&](const ui::PanelCommand& c) {  // it carries them out in order
+    std::lock_guard lock(mutex_);
+    vision_commands_.push_back(c);
+  };
   std::visit(
       Overloaded{
-          [&](const ui::PlaceMarker& c) {
-            std::lock_guard lock(mutex_);
-            vision_commands_.push_back(c);
-          },
-          [&](const ui::MarkNotVisible& c) {
-            std::lock_guard lock(mutex_);
-            vision_commands_.push_back(c);
-          },
-          [&](const ui::AskAgainNotVisible& c) {
-            std::lock_guard lock(mutex_);
-            vision_commands_.push_back(c);
-          },
+          [&](const ui::PlaceMarker& c) { to_vision_worker(c); },
+          [&](const ui::MarkNotVisible& c) { to_vision_worker(c); },
+          [&](const ui::AskAgainNotVisible& c) { to_vision_worker(c); },
           [&](const ui::HoldPictures& c) {
             std::lock_guard lock(mutex_);
             hold_pictures_ = c.on;
           },
-          [&](const ui::PlaceAllFromSimulation& c) {
-            std::lock_guard lock(mutex_);
-            vision_commands_.push_back(c);
-          },
-          [&](const ui::ClearMarkers& c) {
-            std::lock_guard lock(mutex_);
-            vision_commands_.push_back(c);
-          },
+          [&](const ui::PlaceAllFromSimulation& c) { to_vision_worker(c); },
+          [&](const ui::ClearMarkers& c) { to_vision_worker(c); },
           [&](const ui::CaptureNeutral& c) {
             std::lock_guard lock(mutex_);
             if (hold_pictures_) {
