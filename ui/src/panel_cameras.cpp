@@ -71,12 +71,20 @@ ImU32 marker_colour(bool lost) {
 }
 
 // The picture around (mx, my) in image pixels, magnified, with a cross hair
-// where a click would go.
-void loupe(const CameraViewState& v, const CameraImage& img, float mx, float my, const char* text) {
+// where a click would go. It opens on the side away from the other view (the
+// left view's to the left of the mouse, the right one's to the right), so that
+// it never covers the other view's picture, where the operator looks next.
+void loupe(CameraViewState& v, int camera, const CameraImage& img, float mx, float my,
+           const char* text) {
   constexpr float kHalf = 20;   // image pixels either side
   constexpr float kSize = 200;  // on screen
   const float w = static_cast<float>(img.width), h = static_cast<float>(img.height);
+  const ImVec2 mouse = ImGui::GetIO().MousePos, screen = ImGui::GetIO().DisplaySize;
+  const float x = camera == 0 ? std::max(0.0f, mouse.x - 16 - v.loupe_w)
+                              : std::min(mouse.x + 16, screen.x - v.loupe_w);
+  ImGui::SetNextWindowPos({x, mouse.y + 8});
   ImGui::BeginTooltip();
+  v.loupe_w = ImGui::GetWindowWidth();
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture)), {kSize, kSize},
                {(mx - kHalf) / w, (my - kHalf) / h}, {(mx + kHalf) / w, (my + kHalf) / h});
   const ImVec2 lo = ImGui::GetItemRectMin();
@@ -263,7 +271,8 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
                       s.next_marker < static_cast<int>(s.marker_names.size());
   if (asking) dl->AddRect(origin, far, IM_COL32(255, 220, 80, 255), 0, 0, 2.5f);
   const bool exact = ImGui::GetIO().KeyShift;
-  if (hovered && !v.panning && (asking || v.dragging >= 0 || near >= 0)) loupe(v, img, mx, my, tip);
+  if (hovered && !v.panning && (asking || v.dragging >= 0 || near >= 0))
+    loupe(v, c, img, mx, my, tip);
   // While a marker is asked for, N is for that one (draw_cameras).
   if (hovered && near_lost && s.markers_ready && !needed(s, near) && key_n_pressed())
     out.push_back(MarkNotVisible{c, near});
@@ -307,14 +316,26 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
   const bool asking = !s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size());
   if (asking) {
     const std::optional<ImagePoint>& found = s.views[s.next_camera].suggestion;
-    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "Click the %s in the %s view (%s)",
-                       s.marker_names[static_cast<size_t>(s.next_marker)].c_str(),
-                       s.next_camera == 0 ? "left" : "right",
-                       found ? "Enter: where it is circled" : "Shift: exactly");
     if (found && key_enter_pressed())
       out.push_back(PlaceMarker{s.next_camera, s.next_marker, found->x, found->y, true});
-    ImGui::SameLine();
-    if (needed(s, s.next_marker)) {
+    // The prompt, its hint in brackets where the line has room for it, and what
+    // follows it on the same line where that has room too (never cut off).
+    char prompt[160];
+    std::snprintf(prompt, sizeof prompt, "Click the %s in the %s view",
+                  s.marker_names[static_cast<size_t>(s.next_marker)].c_str(),
+                  s.next_camera == 0 ? "left" : "right");
+    const char* hint = found ? " (Enter: where it is circled)" : " (Shift: exactly)";
+    const bool need = needed(s, s.next_marker);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float after =
+        style.ItemSpacing.x +
+        (need ? ImGui::CalcTextSize("(needed in both views)").x
+              : ImGui::CalcTextSize("Not visible here (N)").x + 2 * style.FramePadding.x);
+    const float room = ImGui::GetContentRegionAvail().x, text = ImGui::CalcTextSize(prompt).x;
+    const bool with_hint = text + ImGui::CalcTextSize(hint).x + after <= room;
+    ImGui::TextColored({1, 0.85f, 0.3f, 1}, "%s%s", prompt, with_hint ? hint : "");
+    if (with_hint || text + after <= room) ImGui::SameLine();
+    if (need) {
       // N is refused with the reason (LiveFaceTracker), the same as this says.
       if (key_n_pressed()) out.push_back(MarkNotVisible{s.next_camera, s.next_marker});
       ImGui::TextDisabled("(needed in both views)");

@@ -30,6 +30,7 @@ struct CameraViewState {
   bool show_truth = false;          // the simulated rig's true marker centres, as crosses
   bool show_labels = true;          // each marker's feature point and confidence
   std::vector<MarkerLabel> labels;  // drawn last frame, none on another
+  float loupe_w = 0;                // the loupe's width last frame
 };
 
 // What the operator typed into the calibration form.
