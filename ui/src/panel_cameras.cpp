@@ -3,7 +3,8 @@
 // drag to correct, a lost marker placed again with one click; N (or the button)
 // says the view cannot see the marker asked for, or the lost one under the
 // mouse, and Ask again undoes that. On calibrated cameras a thin yellow curve
-// shows where the marker asked for can be in the second view. The wheel zooms
+// shows where the marker asked for can be in the second view, a circle the
+// marker found on it, and Enter places that one. The wheel zooms
 // a view about the mouse and the right button drags it; the other view follows. A loupe shows the
 // picture around the mouse at full resolution and more while placing; a click
 // goes to the marker's centre nearby unless Shift is held.
@@ -316,8 +317,10 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
   const bool asking = !s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size());
   if (asking) {
     const std::optional<ImagePoint>& found = s.views[s.next_camera].suggestion;
+    // Found on the last picture, placed on the next: snapped there, as a click
+    // is, so that a marker that moved in between is placed on its centre.
     if (found && key_enter_pressed())
-      out.push_back(PlaceMarker{s.next_camera, s.next_marker, found->x, found->y, true});
+      out.push_back(PlaceMarker{s.next_camera, s.next_marker, found->x, found->y, false});
     // The prompt, its hint in brackets where the line has room for it, and what
     // follows it on the same line where that has room too (never cut off).
     char prompt[160];

@@ -52,7 +52,7 @@ struct CameraImage {
   // Calibrated, and the marker asked for in this view placed in the other:
   // where it can be here (its epipolar curve there), near to far; else empty.
   std::vector<ImagePoint> guide;
-  // There, the marker found on that curve, for Enter to place (exactly).
+  // There, the marker found on that curve, for Enter to place.
   std::optional<ImagePoint> suggestion;
 };
 
