@@ -19,6 +19,7 @@
 #include "playback_delay.h"
 #include "thread_name.h"
 #include "vision/marker_snap.h"
+#include "vision/marker_tracker.h"
 
 namespace speechface::app {
 
@@ -238,9 +239,13 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
       if (!slot.has_frame[p.camera]) return false;
       try {
         const capture::Image& img = slot.frames[p.camera].image;
-        vision::Vec2 at{p.x, p.y};
-        if (!p.exact) at = vision::snap_to_marker(img, at).value_or(at);
-        tracker_->place(p.camera, p.marker, at, img);
+        std::optional<vision::Vec2> at;
+        if (p.slot >= 0 && p.slot < slot.index) at = follow_click(*capture, p, slot);
+        if (!at) {  // clicked on this picture, or that one is gone: placed on this one
+          at = vision::Vec2{p.x, p.y};
+          if (!p.exact) at = vision::snap_to_marker(img, *at).value_or(*at);
+        }
+        tracker_->place(p.camera, p.marker, *at, img);
       } catch (const std::exception& e) {
         std::lock_guard lock(mutex_);
         message_ = e.what();
@@ -355,6 +360,7 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
         img_w_[c] = slot.frames[c].image.width;
         img_h_[c] = slot.frames[c].image.height;
         ++img_version_[c];
+        img_slot_[c] = slot.index;
       }
       observations_[c] = tracker_->observations(c);
     }
@@ -391,6 +397,34 @@ void LiveSession::catch_up(const CaptureSession& capture, int64_t held, capture:
                std::to_string(reader.dropped) +
                " frames; check the markers and place any lost one again";
   }
+}
+
+std::optional<vision::Vec2> LiveSession::follow_click(const CaptureSession& capture,
+                                                      const ui::PlaceMarker& click,
+                                                      const capture::AvSlot& now) const {
+  const int c = click.camera;
+  capture::AvRing::Reader reader{click.slot, 0};
+  capture::AvSlot read = capture.slot_prototype();
+  if (!capture.ring().read(reader, read) || read.index != click.slot || !read.has_frame[c])
+    return std::nullopt;  // lapped: the ring keeps two seconds
+  vision::Vec2 at{click.x, click.y};
+  if (!click.exact) at = vision::snap_to_marker(read.frames[c].image, at).value_or(at);
+  // Tracked as the live tracker tracks, picture by picture, none kept.
+  vision::MarkerTracker one(1);
+  try {
+    one.place(0, at, read.frames[c].image);
+  } catch (const std::exception&) {
+    return std::nullopt;  // too near the picture's edge for a template
+  }
+  const auto followed = [&](const capture::Image& image) {
+    one.track(image);
+    return one.observations()[0].state == vision::MarkerState::kTracking;
+  };
+  while (reader.next < now.index && capture.ring().read(reader, read))
+    if (read.index < now.index && read.has_frame[c] && !followed(read.frames[c].image))
+      return std::nullopt;  // lost on the way
+  if (!followed(now.frames[c].image)) return std::nullopt;
+  return one.observations()[0].px;
 }
 
 void LiveSession::audio_loop(std::shared_ptr<CaptureSession> capture) {

@@ -85,6 +85,14 @@ class LiveSession {
   void track(const capture::AvSlot& slot);
   // After the pictures were held on slot `held`: tracks the slots since, into `slot`.
   void catch_up(const CaptureSession& capture, int64_t held, capture::AvSlot& slot, int64_t& last);
+  // A click on a picture older than `now`'s (the pictures shown lag the newest
+  // by a frame or two, where a talking speaker's lips move up to 7 px each):
+  // where the marker clicked there is in `now`'s picture, followed slot by slot
+  // through the ring; empty when the ring no longer has that picture, or the
+  // marker is lost on the way.
+  std::optional<vision::Vec2> follow_click(const CaptureSession& capture,
+                                           const ui::PlaceMarker& click,
+                                           const capture::AvSlot& now) const;
   void audio_loop(std::shared_ptr<CaptureSession> capture);
   void playback_loop();
   // How far the speech played back should lag the microphone to meet the face:
@@ -179,6 +187,7 @@ class LiveSession {
   uint64_t ui_version_[2] = {0, 0};      // the picture ui_pictures_ holds
   int img_w_[2] = {0, 0}, img_h_[2] = {0, 0}, img_channels_[2] = {1, 1};
   uint64_t img_version_[2] = {0, 0};
+  int64_t img_slot_[2] = {-1, -1};  // the ring slot the pictures are from
   std::vector<vision::MarkerObservation> observations_[2];
   std::vector<vision::Vec2> truth_[2];  // the simulated rig's marker pixels in those pictures
   std::vector<vision::Vec2> guide_[2];  // where the marker asked for can be (calibrated only)

@@ -105,6 +105,7 @@ void LiveSession::close_capture() {
       pictures_[c].clear();
       img_w_[c] = img_h_[c] = 0;
       ++img_version_[c];
+      img_slot_[c] = -1;
       observations_[c].clear();
       truth_[c].clear();
       guide_[c].clear();

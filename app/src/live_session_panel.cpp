@@ -80,6 +80,7 @@ void LiveSession::snapshot(ui::PanelSnapshot& s) {
     v.pixels = ui_pictures_[c].empty() ? nullptr : ui_pictures_[c].data();
     v.channels = img_channels_[c];
     v.version = img_version_[c];
+    v.slot = img_slot_[c];
     v.markers.clear();
     for (const auto& o : observations_[c]) {
       v.markers.push_back({static_cast<float>(o.px.x), static_cast<float>(o.px.y),

@@ -204,5 +204,60 @@ TEST(LiveMarkers, TheSecondViewShowsWhereTheMarkerAskedForCanBe) {
   EXPECT_FALSE(snap.views[0].suggestion);
 }
 
+// The picture a click lands on is a frame or more older than the newest by the
+// time the vision worker has it, and a talking speaker's lips move up to 7 px a
+// frame: the click is placed on the picture clicked and followed from there to
+// the newest, so it lands on the marker and not on the skin the marker has
+// left. Here the click comes on a picture a quarter of a second old, with the
+// mouth closed (a marker's template holds the mouth's shape of its picture, and
+// one taken mid-word can lose it later, as README says), on a marker that has
+// moved 8 px or more since: further than a click is snapped (6 px).
+TEST(LiveMarkers, AClickOnAnOlderPictureLandsOnTheMarkerWhereItHasMovedTo) {
+  app::LiveSession session(quiet_simulated_rig("live-late-click"));
+  ui::PanelSnapshot clicked = wait_for(session, both_pictures, 60s);
+  ASSERT_TRUE(both_pictures(clicked)) << "no pictures from the simulated rig";
+  const auto lip_gap = [](const ui::PanelSnapshot& s) {  // 8.1 to 8.2, left view
+    return std::hypot(s.views[0].truth[10].x - s.views[0].truth[11].x,
+                      s.views[0].truth[10].y - s.views[0].truth[11].y);
+  };
+  const double closed = lip_gap(clicked);  // the rig starts on a neutral face
+  ui::PanelSnapshot later;
+  int m = -1;
+  double most = 0;
+  for (int tries = 0; tries < 200 && m < 0; ++tries) {
+    session.snapshot(clicked);
+    if (lip_gap(clicked) > closed + 4.0) {
+      std::this_thread::sleep_for(20ms);
+      continue;
+    }
+    std::this_thread::sleep_for(250ms);
+    session.snapshot(later);
+    for (int i = 0; i < 27; ++i) {
+      const ui::MarkerView &a = clicked.views[0].truth[static_cast<size_t>(i)],
+                           &b = later.views[0].truth[static_cast<size_t>(i)];
+      const double d = std::hypot(a.x - b.x, a.y - b.y);
+      if (d >= 8.0 && d > most) most = d, m = i;
+    }
+  }
+  ASSERT_GE(m, 0) << "the mouth never opened 8 px in a quarter of a second from closed";
+  ASSERT_GE(clicked.views[0].slot, 0);
+  ASSERT_GT(later.views[0].slot, clicked.views[0].slot);
+  // Clicked 1.5 px beside it, as a hand does.
+  const ui::MarkerView& t = clicked.views[0].truth[static_cast<size_t>(m)];
+  session.handle(ui::PlaceMarker{0, m, t.x + 1.5f, t.y - 1.0f, false, clicked.views[0].slot});
+  const ui::PanelSnapshot placed = wait_for(
+      session,
+      [&](const ui::PanelSnapshot& s) {
+        return s.views[0].markers[static_cast<size_t>(m)].state != 0;
+      },
+      5s);
+  const ui::MarkerView& mk = placed.views[0].markers[static_cast<size_t>(m)];
+  ASSERT_EQ(mk.state, 1) << "the click did not place marker " << m << " (" << placed.message << ")";
+  const ui::MarkerView& now = placed.views[0].truth[static_cast<size_t>(m)];
+  EXPECT_LT(std::hypot(mk.x - now.x, mk.y - now.y), 1.0)
+      << "marker " << m << " moved " << most << " px in a quarter of a second; placed "
+      << std::hypot(mk.x - t.x, mk.y - t.y) << " px from the click";
+}
+
 }  // namespace
 }  // namespace speechface

@@ -280,11 +280,11 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   if (hovered) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
       if (near_lost) {
-        out.push_back(PlaceMarker{c, near, mx, my, exact});  // a lost one: placed again
+        out.push_back(PlaceMarker{c, near, mx, my, exact, img.slot});  // a lost one: placed again
       } else if (near >= 0) {
         v.dragging = near;  // drag to correct
       } else if (asking) {
-        out.push_back(PlaceMarker{c, s.next_marker, mx, my, exact});
+        out.push_back(PlaceMarker{c, s.next_marker, mx, my, exact, img.slot});
       }
     }
     if (v.dragging >= 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
@@ -293,7 +293,7 @@ void view(int c, const PanelSnapshot& s, CameraViewState views[2], float width,
   }
   dl->PopClipRect();
   if (v.dragging >= 0 && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
-    out.push_back(PlaceMarker{c, v.dragging, mx, my, exact});
+    out.push_back(PlaceMarker{c, v.dragging, mx, my, exact, img.slot});
     v.dragging = -1;
   }
   ImGui::EndGroup();
@@ -317,10 +317,11 @@ void draw_cameras(const PanelSnapshot& s, CameraViewState views[2], Controls& co
   const bool asking = !s.markers_ready && s.next_marker < static_cast<int>(s.marker_names.size());
   if (asking) {
     const std::optional<ImagePoint>& found = s.views[s.next_camera].suggestion;
-    // Found on the last picture, placed on the next: snapped there, as a click
-    // is, so that a marker that moved in between is placed on its centre.
+    // Found on the picture shown: placed there as a click is (snapped, and
+    // followed to the newest picture).
     if (found && key_enter_pressed())
-      out.push_back(PlaceMarker{s.next_camera, s.next_marker, found->x, found->y, false});
+      out.push_back(PlaceMarker{s.next_camera, s.next_marker, found->x, found->y, false,
+                                s.views[s.next_camera].slot});
     // The prompt, its hint in brackets where the line has room for it, and what
     // follows it on the same line where that has room too (never cut off).
     char prompt[160];

@@ -47,6 +47,7 @@ struct CameraImage {
   const uint8_t* pixels = nullptr;
   int channels = 1;
   uint64_t version = 0;  // changes when the picture does
+  int64_t slot = -1;     // the AV ring slot it is from
   std::vector<MarkerView> markers;
   std::vector<MarkerView> truth;  // the simulated rig's true marker centres (else empty)
   // Calibrated, and the marker asked for in this view placed in the other:
@@ -157,6 +158,9 @@ struct PlaceMarker {
   int marker;
   float x, y;          // image pixels of the click
   bool exact = false;  // as clicked (Shift held); else moved to the marker's centre nearby
+  // The picture clicked on (CameraImage::slot): the marker is placed there and
+  // followed to the newest picture, where it may have moved since. -1: the newest.
+  int64_t slot = -1;
 };
 // The operator says this camera cannot see the marker: not asked for or
 // tracked there (refused, with the reason, for one the lips need in both).
