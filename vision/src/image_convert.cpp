@@ -6,20 +6,6 @@
 
 namespace speechface::vision::detail {
 
-cv::Mat grey_of(const capture::Image& image, cv::Mat& storage) {
-  auto* data = const_cast<uint8_t*>(image.pixels.data());
-  switch (image.format) {
-    case capture::PixelFormat::kMono8:
-      return cv::Mat(image.height, image.width, CV_8UC1, data, image.stride());
-    case capture::PixelFormat::kRgb8:
-      cv::cvtColor(cv::Mat(image.height, image.width, CV_8UC3, data, image.stride()), storage,
-                   cv::COLOR_RGB2GRAY);
-      return storage;
-    default:
-      throw std::invalid_argument("image has no pixel format");
-  }
-}
-
 cv::Mat grey_of(const capture::Image& image, const cv::Rect& rect, cv::Mat& storage) {
   auto* data = const_cast<uint8_t*>(image.pixels.data());
   switch (image.format) {
@@ -32,6 +18,10 @@ cv::Mat grey_of(const capture::Image& image, const cv::Rect& rect, cv::Mat& stor
     default:
       throw std::invalid_argument("image has no pixel format");
   }
+}
+
+cv::Mat grey_of(const capture::Image& image, cv::Mat& storage) {
+  return grey_of(image, cv::Rect(0, 0, image.width, image.height), storage);
 }
 
 }  // namespace speechface::vision::detail
