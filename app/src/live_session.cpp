@@ -43,6 +43,13 @@ int to_texture_layout(const capture::Image& img, std::vector<uint8_t>& out) {
   return 4;
 }
 
+// Where a click places its marker on `image`: on the centre of the marker
+// nearby, or exactly where clicked (Shift).
+vision::Vec2 clicked_at(const ui::PlaceMarker& click, const capture::Image& image) {
+  const vision::Vec2 at{click.x, click.y};
+  return click.exact ? at : vision::snap_to_marker(image, at).value_or(at);
+}
+
 }  // namespace
 
 LiveSession::LiveSession(const LiveOptions& options)
@@ -241,11 +248,8 @@ void LiveSession::vision_loop(std::shared_ptr<CaptureSession> capture) {
         const capture::Image& img = slot.frames[p.camera].image;
         std::optional<vision::Vec2> at;
         if (p.slot >= 0 && p.slot < slot.index) at = follow_click(*capture, p, slot);
-        if (!at) {  // clicked on this picture, or that one is gone: placed on this one
-          at = vision::Vec2{p.x, p.y};
-          if (!p.exact) at = vision::snap_to_marker(img, *at).value_or(*at);
-        }
-        tracker_->place(p.camera, p.marker, *at, img);
+        // Clicked on this picture, or that one is gone: placed on this one.
+        tracker_->place(p.camera, p.marker, at ? *at : clicked_at(p, img), img);
       } catch (const std::exception& e) {
         std::lock_guard lock(mutex_);
         message_ = e.what();
@@ -407,8 +411,7 @@ std::optional<vision::Vec2> LiveSession::follow_click(const CaptureSession& capt
   capture::AvSlot read = capture.slot_prototype();
   if (!capture.ring().read(reader, read) || read.index != click.slot || !read.has_frame[c])
     return std::nullopt;  // lapped: the ring keeps two seconds
-  vision::Vec2 at{click.x, click.y};
-  if (!click.exact) at = vision::snap_to_marker(read.frames[c].image, at).value_or(at);
+  const vision::Vec2 at = clicked_at(click, read.frames[c].image);
   // Tracked as the live tracker tracks, picture by picture, none kept.
   vision::MarkerTracker one(1);
   try {
